@@ -1,0 +1,5 @@
+//! closed-form limits that the layered solutions are tested against, and that a scene uses when
+//! the pair is homogeneous.
+
+pub mod hertz;
+pub mod thin_layer;

@@ -1,0 +1,198 @@
+//! the cosine transform of a layered-body kernel, computed once per case and reused by every
+//! matrix entry:
+//! $$ F(x) = \int_0^\infty K(\beta)\cos(\beta x)\,d\beta, \qquad 0 \le x \le x_{\max}, $$
+//! with $F'(x)$, $F_1(x) = \int_0^x F$ and $F_2(x) = \int_0^x F_1$.
+//!
+//! every kernel of the contact integral equations is a combination of these at
+//! $\lambda(\sigma \pm \tau)$ (products of cosines are sums of cosines; the $\sin x / x$ parts
+//! become antiderivatives).
+//!
+//! # method
+//! $K$ decays like $\beta^2 e^{-2\beta}$, so $F$ is analytic in the strip $|\Im x| < 2$.
+//! The integral is truncated at $\beta_{\max}$, where $|K|(1+\beta)$ has fallen below
+//! $10^{-18}$ of its scale, and computed by a composite 16-point Gauss-Legendre rule (panels
+//! graded towards $\beta = 0$, then of width $\le \min(1, 12/x_{\max})$ so that no panel holds
+//! more than two periods of $\cos\beta x$). $F$ is sampled at Chebyshev-Lobatto points of unit
+//! panels of $[0, x_{\max}]$ and kept as degree-20 Chebyshev series, which are differentiated
+//! and integrated exactly. The slow twin is [`direct`]: adaptive double-exponential quadrature
+//! at one point.
+
+mod chebyshev;
+
+pub use chebyshev::{ChebSeries, PiecewiseCheb};
+
+use crate::quadrature::{composite_rule, Rule};
+
+/// degree of the Chebyshev series on each unit panel of $x$.
+const DEGREE: usize = 20;
+/// Gauss points per $\beta$ panel.
+const GAUSS_PER_PANEL: usize = 16;
+
+/// the truncation point $\beta_{\max}$ of the $\beta$ integrals of `kernel`: the first integer
+/// $B \ge 4$ with $|K(\beta)|(1 + \beta) \le 10^{-18}\,\max(1, \max|K|)$ at $B$, $B + 1/2$ and
+/// $B + 1$ (capped at 400, where $e^{-2\beta}$ underflows).
+pub fn truncation_point(kernel: &dyn Fn(f64) -> f64) -> f64 {
+    let mut scale = 1.0f64;
+    let mut b = 0.0;
+    while b < 4.0 {
+        scale = scale.max(kernel(b).abs());
+        b += 0.25;
+    }
+    let mut b = 4.0;
+    while b < 400.0 {
+        let small = [b, b + 0.5, b + 1.0]
+            .iter()
+            .all(|&x| kernel(x).abs() * (1.0 + x) <= 1e-18 * scale);
+        if small {
+            return b;
+        }
+        scale = scale.max(kernel(b).abs());
+        b += 1.0;
+    }
+    400.0
+}
+
+/// the composite rule for $\int_0^{\beta_{\max}} \cdot\, d\beta$ used against $\cos\beta x$,
+/// $x \le x_{\max}$.
+pub fn beta_rule(beta_max: f64, x_max: f64) -> Rule {
+    let mut breaks = vec![0.0, 1.0 / 64.0, 1.0 / 16.0, 0.125, 0.25, 0.5, 1.0];
+    let h = (12.0 / x_max.max(1e-300)).min(1.0);
+    let n = ((beta_max - 1.0) / h).ceil().max(1.0) as usize;
+    let h = (beta_max - 1.0) / n as f64;
+    for i in 1..=n {
+        breaks.push(1.0 + h * i as f64);
+    }
+    composite_rule(&breaks, GAUSS_PER_PANEL)
+}
+
+/// $F$, $F'$, $F_1$, $F_2$ of one kernel on $[0, x_{\max}]$, extended to negative $x$ by parity
+/// ($F$, $F_2$ even; $F'$, $F_1$ odd).
+#[derive(Debug, Clone)]
+pub struct CosineTransform {
+    value: PiecewiseCheb,
+    derivative: PiecewiseCheb,
+    first: PiecewiseCheb,
+    second: PiecewiseCheb,
+    beta_max: f64,
+    samples: usize,
+}
+
+impl CosineTransform {
+    /// tabulates the transform of `kernel` for $|x| \le x_{\max}$ (`x_max > 0`).
+    pub fn new(kernel: impl Fn(f64) -> f64, x_max: f64) -> Self {
+        let x_max = x_max.max(1e-6);
+        let beta_max = truncation_point(&kernel);
+        let rule = beta_rule(beta_max, x_max);
+        let weighted: Vec<f64> = rule
+            .nodes
+            .iter()
+            .zip(&rule.weights)
+            .map(|(&b, &w)| w * kernel(b))
+            .collect();
+        let panels = (x_max.ceil() as usize).max(1);
+        let width = x_max * (1.0 + 1e-12) / panels as f64;
+        let mut series = Vec::with_capacity(panels);
+        let mut samples = 0;
+        for i in 0..panels {
+            let (a, b) = (width * i as f64, width * (i + 1) as f64);
+            let xs = ChebSeries::lobatto_points(a, b, DEGREE);
+            let values: Vec<f64> = xs
+                .iter()
+                .map(|&x| {
+                    rule.nodes
+                        .iter()
+                        .zip(&weighted)
+                        .map(|(&bt, &wk)| wk * (bt * x).cos())
+                        .sum()
+                })
+                .collect();
+            samples += values.len();
+            series.push(ChebSeries::from_lobatto_values(a, b, &values));
+        }
+        let value = PiecewiseCheb::new(width, series, vec![0.0; panels]);
+        let derivative = value.derivative();
+        let first = value.antiderivative();
+        let second = first.antiderivative();
+        CosineTransform {
+            value,
+            derivative,
+            first,
+            second,
+            beta_max,
+            samples,
+        }
+    }
+
+    /// $F(x)$.
+    pub fn value(&self, x: f64) -> f64 {
+        self.value.eval(x.abs())
+    }
+
+    /// $F'(x)$.
+    pub fn derivative(&self, x: f64) -> f64 {
+        x.signum() * self.derivative.eval(x.abs())
+    }
+
+    /// $F_1(x) = \int_0^x F$.
+    pub fn first_integral(&self, x: f64) -> f64 {
+        x.signum() * self.first.eval(x.abs())
+    }
+
+    /// $F_2(x) = \int_0^x F_1$.
+    pub fn second_integral(&self, x: f64) -> f64 {
+        self.second.eval(x.abs())
+    }
+
+    /// the covered range $x_{\max}$.
+    pub fn x_max(&self) -> f64 {
+        self.value.x_max()
+    }
+
+    /// the truncation point of the $\beta$ integral.
+    pub fn beta_max(&self) -> f64 {
+        self.beta_max
+    }
+
+    /// number of $x$ samples (each a $\beta$ quadrature), a measure of the build cost.
+    pub fn samples(&self) -> usize {
+        self.samples
+    }
+
+    /// largest trailing Chebyshev coefficient: an estimate of the interpolation error.
+    pub fn tail(&self) -> f64 {
+        self.value.tail()
+    }
+}
+
+/// the slow twin: $F(x)$ by adaptive double-exponential quadrature (crate `quadrature`) on unit
+/// intervals of $[0, \beta_{\max}]$, at absolute tolerance `tol` per interval. Returns the value
+/// and the summed error estimate.
+pub fn direct(kernel: impl Fn(f64) -> f64, x: f64, tol: f64) -> (f64, f64) {
+    let beta_max = truncation_point(&kernel);
+    let pieces = (beta_max * x.abs().max(1.0) / 4.0).ceil() as usize;
+    let h = beta_max / pieces as f64;
+    let mut sum = 0.0;
+    let mut err = 0.0;
+    // the quadrature crate silently replaces non-finite values by 0: count them instead
+    let bad = std::cell::Cell::new(0usize);
+    for i in 0..pieces {
+        let r = quadrature::integrate(
+            |b| {
+                let v = kernel(b) * (b * x).cos();
+                if !v.is_finite() {
+                    bad.set(bad.get() + 1);
+                }
+                v
+            },
+            h * i as f64,
+            h * (i + 1) as f64,
+            tol,
+        );
+        sum += r.integral;
+        err += r.error_estimate;
+    }
+    if bad.get() > 0 {
+        return (f64::NAN, f64::INFINITY);
+    }
+    (sum, err)
+}
