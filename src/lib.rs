@@ -33,6 +33,7 @@ pub mod plot;
 pub mod quadrature;
 pub mod reference;
 pub mod report;
+pub mod reproduction;
 pub mod transform;
 
 pub use error::{Error, Result};

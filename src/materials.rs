@@ -49,11 +49,7 @@ impl Materials {
         } else {
             check_poisson("nu0", nu0)?
         };
-        Ok(Materials {
-            mu_ratio,
-            nu1,
-            nu0,
-        })
+        Ok(Materials { mu_ratio, nu1, nu0 })
     }
 
     /// a layer on a rigid substrate.

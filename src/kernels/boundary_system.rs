@@ -30,7 +30,7 @@ pub struct ModeResponse {
     pub interface_zz: f64,
     /// $s_{xz}(H)$ with $\sigma_{xz}(H) = i s_{xz}$.
     pub interface_xz: f64,
-    /// relative residual of the linear solve.
+    /// residual of the linear solve, relative to $\|A\|\|x\| + \|b\|$ (max norms).
     pub residual: f64,
 }
 
@@ -40,7 +40,10 @@ fn basis(k: f64, mu: f64, nu: f64, z: f64) -> [[f64; 4]; 4] {
     let lam = 2.0 * mu * nu / (1.0 - 2.0 * nu);
     let mut out = [[0.0; 4]; 4];
     // columns: decaying p1, p2; growing q1, q2
-    for (col, (sgn, which)) in [(-1.0, 0), (-1.0, 1), (1.0, 0), (1.0, 1)].iter().enumerate() {
+    for (col, (sgn, which)) in [(-1.0, 0), (-1.0, 1), (1.0, 0), (1.0, 1)]
+        .iter()
+        .enumerate()
+    {
         let e = (sgn * k * z).exp();
         // X = (c0 + c1 z) e, Z = (d0 + d1 z) e
         let (c0, c1, d0, d1) = match (*sgn < 0.0, which) {
@@ -98,8 +101,10 @@ pub fn solve_mode(materials: &Materials, beta: f64, p: f64, q: f64) -> ModeRespo
     }
     let sol = a.partial_piv_lu().solve(&rhs);
     let res = &a * &sol - &rhs;
-    let residual = res.norm_l2() / rhs.norm_l2().max(f64::MIN_POSITIVE);
-    let field = |rows: &[[f64; 4]; 4], r: usize| (0..4).map(|c| rows[r][c] * sol[(c, 0)]).sum::<f64>();
+    let residual =
+        res.norm_max() / (a.norm_max() * sol.norm_max() + rhs.norm_max()).max(f64::MIN_POSITIVE);
+    let field =
+        |rows: &[[f64; 4]; 4], r: usize| (0..4).map(|c| rows[r][c] * sol[(c, 0)]).sum::<f64>();
     ModeResponse {
         surface_x: field(&top, 0),
         surface_z: field(&top, 1),

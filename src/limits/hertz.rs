@@ -16,7 +16,11 @@ pub fn coefficients() -> (f64, f64, f64) {
 /// layer, $a/H \to \infty$ with $\Gamma > 0$), still in the layer's normalisation:
 /// $C_1 = 1$, $C_2 = \tfrac{3\pi}{8}\,\Gamma(1-\nu_0)/(1-\nu_1)$, $C_3 = 3/2$.
 pub fn substrate_coefficients(mu_ratio: f64, nu1: f64, nu0: f64) -> (f64, f64, f64) {
-    (1.0, 3.0 * PI / 8.0 * mu_ratio * (1.0 - nu0) / (1.0 - nu1), 1.5)
+    (
+        1.0,
+        3.0 * PI / 8.0 * mu_ratio * (1.0 - nu0) / (1.0 - nu1),
+        1.5,
+    )
 }
 
 /// Hertz pressure over the mean pressure at $\rho = r/a$: $\tfrac32\sqrt{1-\rho^2}$.

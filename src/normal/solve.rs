@@ -54,7 +54,6 @@ pub struct NormalSolution {
     /// half-range Nystrom nodes of the returned solution.
     pub nodes: usize,
     pub(crate) body: LayeredBody,
-    pub(crate) transform: Option<Arc<CosineTransform>>,
     /// $G(\sigma)$ on $[0, 1]$.
     pub(crate) g: ChebSeries,
     /// $G'(\sigma)$ on $[0, 1]$.
@@ -237,7 +236,6 @@ pub fn solve_normal(
                 error_estimate: est,
                 nodes: fine_n,
                 body,
-                transform,
                 g: fine.g,
                 dg: fine.dg,
                 integral_g: fine.integral_g,

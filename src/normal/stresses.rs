@@ -47,11 +47,15 @@ impl NormalSolution {
             b * (zz.abs() + xz.abs())
         };
         let beta_max = truncation_point(&size).max(8.0);
-        let rule = beta_rule(beta_max, lambda * rho_max.max(1.0));
+        let rule = beta_rule(&size, beta_max, lambda * rho_max.max(1.0));
         let omega = beta_max * lambda;
         let nt = (0.7 * omega).ceil() as usize + 24;
         let (t, wt) = gauss_legendre_on(nt, 0.0, 1.0);
-        let gt: Vec<f64> = t.iter().zip(&wt).map(|(&t, &w)| w * self.g.eval(t)).collect();
+        let gt: Vec<f64> = t
+            .iter()
+            .zip(&wt)
+            .map(|(&t, &w)| w * self.g.eval(t))
+            .collect();
         let pref = lambda * lambda / (2.0 * self.integral_g);
         let mut zz = Vec::with_capacity(rule.len());
         let mut rz = Vec::with_capacity(rule.len());

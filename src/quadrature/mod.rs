@@ -4,8 +4,8 @@
 //! semi-infinite $\beta$ integrals are truncated where the layered kernels have decayed below
 //! rounding, see [`crate::transform`]).
 
-mod gauss_legendre;
 mod composite;
+mod gauss_legendre;
 
 pub use composite::{composite_rule, Rule};
 pub use gauss_legendre::{gauss_legendre, gauss_legendre_on};

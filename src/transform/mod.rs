@@ -52,15 +52,38 @@ pub fn truncation_point(kernel: &dyn Fn(f64) -> f64) -> f64 {
     400.0
 }
 
-/// the composite rule for $\int_0^{\beta_{\max}} \cdot\, d\beta$ used against $\cos\beta x$,
-/// $x \le x_{\max}$.
-pub fn beta_rule(beta_max: f64, x_max: f64) -> Rule {
-    let mut breaks = vec![0.0, 1.0 / 64.0, 1.0 / 16.0, 0.125, 0.25, 0.5, 1.0];
+/// the composite rule for $\int_0^{\beta_{\max}} K(\beta)\cos(\beta x)\,d\beta$,
+/// $x \le x_{\max}$: panels no wider than $\min(1, 12/x_{\max})$ (two periods of the cosine),
+/// split further wherever the 16-point rule for $K$ alone disagrees with its two halves by more
+/// than $10^{-17}$ of $\int|K|$ (this resolves the sharp features of very stiff layers near
+/// $\beta = 0$).
+pub fn beta_rule(kernel: &dyn Fn(f64) -> f64, beta_max: f64, x_max: f64) -> Rule {
     let h = (12.0 / x_max.max(1e-300)).min(1.0);
-    let n = ((beta_max - 1.0) / h).ceil().max(1.0) as usize;
-    let h = (beta_max - 1.0) / n as f64;
+    let n = (beta_max / h).ceil().max(1.0) as usize;
+    let h = beta_max / n as f64;
+    let mut coarse = vec![0.0, h / 64.0, h / 16.0, h / 4.0];
     for i in 1..=n {
-        breaks.push(1.0 + h * i as f64);
+        coarse.push(h * i as f64);
+    }
+    let g = |a: f64, b: f64| composite_rule(&[a, b], GAUSS_PER_PANEL).integrate(kernel);
+    let scale: f64 = coarse
+        .windows(2)
+        .map(|p| composite_rule(p, GAUSS_PER_PANEL).integrate(|b| kernel(b).abs()))
+        .sum::<f64>()
+        .max(f64::MIN_POSITIVE);
+    let mut breaks = vec![0.0];
+    let mut stack: Vec<(f64, f64, usize)> =
+        coarse.windows(2).rev().map(|p| (p[0], p[1], 0)).collect();
+    while let Some((a, b, depth)) = stack.pop() {
+        let m = 0.5 * (a + b);
+        let whole = g(a, b);
+        let halves = g(a, m) + g(m, b);
+        if (whole - halves).abs() <= 1e-17 * scale || depth >= 40 {
+            breaks.push(b);
+        } else {
+            stack.push((m, b, depth + 1));
+            stack.push((a, m, depth + 1));
+        }
     }
     composite_rule(&breaks, GAUSS_PER_PANEL)
 }
@@ -82,7 +105,7 @@ impl CosineTransform {
     pub fn new(kernel: impl Fn(f64) -> f64, x_max: f64) -> Self {
         let x_max = x_max.max(1e-6);
         let beta_max = truncation_point(&kernel);
-        let rule = beta_rule(beta_max, x_max);
+        let rule = beta_rule(&kernel, beta_max, x_max);
         let weighted: Vec<f64> = rule
             .nodes
             .iter()
@@ -164,19 +187,22 @@ impl CosineTransform {
     }
 }
 
-/// the slow twin: $F(x)$ by adaptive double-exponential quadrature (crate `quadrature`) on unit
+/// the slow twin: $F(x)$ by adaptive Clenshaw-Curtis quadrature (crate `quadrature`) on short
 /// intervals of $[0, \beta_{\max}]$, at absolute tolerance `tol` per interval. Returns the value
-/// and the summed error estimate.
+/// and the summed error estimate. Use `tol = 1e-16`: the crate's estimate is not a bound
+/// (at `tol = 1e-15` it was seen to report 7e-15 for a true error of 3e-13).
 pub fn direct(kernel: impl Fn(f64) -> f64, x: f64, tol: f64) -> (f64, f64) {
     let beta_max = truncation_point(&kernel);
-    let pieces = (beta_max * x.abs().max(1.0) / 4.0).ceil() as usize;
+    let pieces = (beta_max * x.abs().max(1.0) / 2.0).ceil() as usize;
     let h = beta_max / pieces as f64;
+    let mut edges = vec![0.0, h / 1000.0, h / 100.0, h / 10.0];
+    edges.extend((1..=pieces).map(|i| h * i as f64));
     let mut sum = 0.0;
     let mut err = 0.0;
     // the quadrature crate silently replaces non-finite values by 0: count them instead
     let bad = std::cell::Cell::new(0usize);
-    for i in 0..pieces {
-        let r = quadrature::integrate(
+    for p in edges.windows(2) {
+        let r = quadrature::clenshaw_curtis::integrate(
             |b| {
                 let v = kernel(b) * (b * x).cos();
                 if !v.is_finite() {
@@ -184,8 +210,8 @@ pub fn direct(kernel: impl Fn(f64) -> f64, x: f64, tol: f64) -> (f64, f64) {
                 }
                 v
             },
-            h * i as f64,
-            h * (i + 1) as f64,
+            p[0],
+            p[1],
             tol,
         );
         sum += r.integral;

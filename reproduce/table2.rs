@@ -1,0 +1,4 @@
+//! regenerates the paper's Table 2 (normal loading) and compares it with the printed values.
+fn main() -> std::process::ExitCode {
+    coated_contact::reproduction::run_normal_table("table2")
+}
