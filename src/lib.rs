@@ -22,6 +22,7 @@
 //! normalisations follow the paper: $R$ is the effective radius of the pair (half the sphere
 //! radius), $a$ the contact radius, $\lambda = a/H$.
 
+pub mod cli;
 pub mod error;
 pub mod extremum;
 pub mod fredholm;
@@ -34,6 +35,7 @@ pub mod quadrature;
 pub mod reference;
 pub mod report;
 pub mod reproduction;
+pub mod scene;
 pub mod transform;
 
 pub use error::{Error, Result};

@@ -11,7 +11,7 @@ use crate::fredholm::nystrom::{half_range_rule, solve_system};
 use crate::kernels::LayeredBody;
 use crate::materials::{check_non_negative, Materials};
 use crate::quadrature::gauss_legendre_on;
-use crate::transform::{ChebSeries, CosineTransform};
+use crate::transform::{BetaRule, ChebSeries, CosineTransform};
 
 /// accuracy controls of [`solve_normal`].
 #[derive(Debug, Clone, Copy)]
@@ -22,6 +22,8 @@ pub struct NormalOptions {
     pub n_start: usize,
     /// largest number of nodes tried before giving up.
     pub n_max: usize,
+    /// the $\beta$ quadrature of the kernel transform.
+    pub beta_rule: BetaRule,
 }
 
 impl Default for NormalOptions {
@@ -30,6 +32,7 @@ impl Default for NormalOptions {
             tolerance: 1e-10,
             n_start: 8,
             n_max: 2048,
+            beta_rule: BetaRule::default(),
         }
     }
 }
@@ -184,13 +187,18 @@ fn peak_pressure(dg: &ChebSeries, integral_g: f64) -> (f64, f64) {
 
 /// the kernel transform of a case: $F$ of $K_N$ on $[0, 2\lambda]$; `None` when the kernel
 /// vanishes (homogeneous pair) or $\lambda = 0$.
-pub(crate) fn normal_transform(body: &LayeredBody, lambda: f64) -> Option<Arc<CosineTransform>> {
+pub(crate) fn normal_transform(
+    body: &LayeredBody,
+    lambda: f64,
+    rule: BetaRule,
+) -> Option<Arc<CosineTransform>> {
     if lambda == 0.0 || body.materials().is_homogeneous() {
         None
     } else {
-        Some(Arc::new(CosineTransform::new(
+        Some(Arc::new(CosineTransform::with_rule(
             |b| body.normal(b),
             2.0 * lambda,
+            rule,
         )))
     }
 }
@@ -204,7 +212,7 @@ pub fn solve_normal(
 ) -> Result<NormalSolution> {
     check_non_negative("a_over_h", a_over_h)?;
     let body = LayeredBody::new(materials);
-    let transform = normal_transform(&body, a_over_h);
+    let transform = normal_transform(&body, a_over_h, options.beta_rule);
     let t = transform.as_deref();
     // about 8 lambda nodes on [-1, 1] resolve a kernel analytic in |Im sigma| < 2/lambda
     let mut n = options.n_start.max((2.0 * a_over_h).ceil() as usize).max(2);

@@ -28,6 +28,36 @@ const DEGREE: usize = 20;
 /// Gauss points per $\beta$ panel.
 const GAUSS_PER_PANEL: usize = 16;
 
+/// the $\beta$ quadrature of a transform: Gauss points per panel and the largest phase
+/// $\beta x_{\max}$ one panel may span. The default is (16, 12); [`BetaRule::refined`] is the
+/// second rule the convergence tests compare against.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BetaRule {
+    /// Gauss-Legendre points per panel.
+    pub gauss_points: usize,
+    /// largest phase range of $\cos\beta x$ over one panel (radians).
+    pub panel_phase: f64,
+}
+
+impl Default for BetaRule {
+    fn default() -> Self {
+        BetaRule {
+            gauss_points: GAUSS_PER_PANEL,
+            panel_phase: 12.0,
+        }
+    }
+}
+
+impl BetaRule {
+    /// a different, finer rule (24 points, half the panel width).
+    pub fn refined() -> Self {
+        BetaRule {
+            gauss_points: 24,
+            panel_phase: 6.0,
+        }
+    }
+}
+
 /// the truncation point $\beta_{\max}$ of the $\beta$ integrals of `kernel`: the first integer
 /// $B \ge 4$ with $|K(\beta)|(1 + \beta) \le 10^{-18}\,\max(1, \max|K|)$ at $B$, $B + 1/2$ and
 /// $B + 1$ (capped at 400, where $e^{-2\beta}$ underflows).
@@ -58,17 +88,28 @@ pub fn truncation_point(kernel: &dyn Fn(f64) -> f64) -> f64 {
 /// than $10^{-17}$ of $\int|K|$ (this resolves the sharp features of very stiff layers near
 /// $\beta = 0$).
 pub fn beta_rule(kernel: &dyn Fn(f64) -> f64, beta_max: f64, x_max: f64) -> Rule {
-    let h = (12.0 / x_max.max(1e-300)).min(1.0);
+    beta_rule_with(kernel, beta_max, x_max, BetaRule::default())
+}
+
+/// [`beta_rule`] with an explicit [`BetaRule`].
+pub fn beta_rule_with(
+    kernel: &dyn Fn(f64) -> f64,
+    beta_max: f64,
+    x_max: f64,
+    spec: BetaRule,
+) -> Rule {
+    let points = spec.gauss_points;
+    let h = (spec.panel_phase / x_max.max(1e-300)).min(1.0);
     let n = (beta_max / h).ceil().max(1.0) as usize;
     let h = beta_max / n as f64;
     let mut coarse = vec![0.0, h / 64.0, h / 16.0, h / 4.0];
     for i in 1..=n {
         coarse.push(h * i as f64);
     }
-    let g = |a: f64, b: f64| composite_rule(&[a, b], GAUSS_PER_PANEL).integrate(kernel);
+    let g = |a: f64, b: f64| composite_rule(&[a, b], points).integrate(kernel);
     let scale: f64 = coarse
         .windows(2)
-        .map(|p| composite_rule(p, GAUSS_PER_PANEL).integrate(|b| kernel(b).abs()))
+        .map(|p| composite_rule(p, points).integrate(|b| kernel(b).abs()))
         .sum::<f64>()
         .max(f64::MIN_POSITIVE);
     let mut breaks = vec![0.0];
@@ -85,7 +126,7 @@ pub fn beta_rule(kernel: &dyn Fn(f64) -> f64, beta_max: f64, x_max: f64) -> Rule
             stack.push((a, m, depth + 1));
         }
     }
-    composite_rule(&breaks, GAUSS_PER_PANEL)
+    composite_rule(&breaks, points)
 }
 
 /// $F$, $F'$, $F_1$, $F_2$ of one kernel on $[0, x_{\max}]$, extended to negative $x$ by parity
@@ -103,9 +144,14 @@ pub struct CosineTransform {
 impl CosineTransform {
     /// tabulates the transform of `kernel` for $|x| \le x_{\max}$ (`x_max > 0`).
     pub fn new(kernel: impl Fn(f64) -> f64, x_max: f64) -> Self {
+        Self::with_rule(kernel, x_max, BetaRule::default())
+    }
+
+    /// as [`Self::new`] with an explicit $\beta$ rule.
+    pub fn with_rule(kernel: impl Fn(f64) -> f64, x_max: f64, spec: BetaRule) -> Self {
         let x_max = x_max.max(1e-6);
         let beta_max = truncation_point(&kernel);
-        let rule = beta_rule(&kernel, beta_max, x_max);
+        let rule = beta_rule_with(&kernel, beta_max, x_max, spec);
         let weighted: Vec<f64> = rule
             .nodes
             .iter()

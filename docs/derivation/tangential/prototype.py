@@ -48,6 +48,13 @@ class Body:
         d = 1 - (l + m + 4 * m * b * b) * e2 + l * m * e2 * e2
         return e2 * (l + m - 4 * m * b * (1 - b) - 2 * l * m * e2) / d
 
+    def KN(self, b):
+        """normal-load kernel (src/kernels): mu1 xi u_z = (1-nu1)(1+K_N) p."""
+        l, m = self.l, self.m
+        e2 = np.exp(-2 * b)
+        d = 1 - (l + m + 4 * m * b * b) * e2 + l * m * e2 * e2
+        return e2 * (l + m + 4 * m * b * (1 + b) - 2 * l * m * e2) / d
+
     def KT(self, b):
         e2 = np.exp(-2 * b)
         return 2 * self.g * e2 / (1 - self.g * e2)
@@ -134,10 +141,16 @@ def composite_gauss(breaks, npts):
 
 
 def beta_rule(x_max, beta_max=26.0, npts=20):
+    """composite Gauss-Legendre on [0, beta_max]: panels graded towards beta = 0, and no panel
+    wider than min(0.5, 3/x_max) (at most ~1/2 period of cos(beta x) per 20-point panel)."""
     h = min(0.5, 3.0 / max(x_max, 1e-9))
-    breaks = [0.0, 1 / 64, 1 / 16, 1 / 8, 1 / 4, 1 / 2, 1.0]
+    graded = [0.0, 1 / 64, 1 / 16, 1 / 8, 1 / 4, 1 / 2, 1.0]
     n = int(np.ceil((beta_max - 1.0) / h))
-    breaks += list(1.0 + (beta_max - 1.0) * np.arange(1, n + 1) / n)
+    graded += list(1.0 + (beta_max - 1.0) * np.arange(1, n + 1) / n)
+    breaks = [0.0]
+    for a, b in zip(graded[:-1], graded[1:]):
+        k = int(np.ceil((b - a) / h - 1e-12))
+        breaks += list(a + (b - a) * np.arange(1, k + 1) / k)
     return composite_gauss(np.array(breaks), npts)
 
 
@@ -231,16 +244,16 @@ def brute(K, fa, fb, p, q):
 
 
 
-def reduced_kernels(body, lam, s, mode="direct"):
+def reduced_kernels(body, lam, s, mode="direct", tau=None):
     """the four kernels from the cosine transforms of K_L and K_T only (everything is linear
     in K): F, F1, F2 are evaluated once at x = lambda(sigma + tau) and lambda(sigma - tau)."""
     nu = body.nu1
-    n = len(s)
+    tau = s if tau is None else tau
     xmax = 2 * lam
     TL = Transform(body.KL, xmax, mode)
     TT = Transform(body.KT, xmax, mode)
-    p = lam * s[:, None] * np.ones((1, n))     # lambda sigma (row index i)
-    q = lam * s[None, :] * np.ones((n, 1))     # lambda tau (column index j)
+    p = lam * s[:, None] * np.ones((1, len(tau)))     # lambda sigma (row index i)
+    q = lam * tau[None, :] * np.ones((len(s), 1))     # lambda tau (column index j)
     FLp, FLm = TL(p + q), TL(p - q)
     FTp, FTm = TT(p + q), TT(p - q)
 
@@ -429,6 +442,187 @@ def check_reduction():
     print(f"   max |direct - reduced| (cos.cos, cos.qf, qf.qf; 2 bodies x 12 points): {worst:.2e}")
 
 
+
+# ----------------------------------------------------------------------------------------------
+# section 4: micro-slip (stick circle 0 < rho < gamma = c/a, Coulomb slip annulus)
+# ----------------------------------------------------------------------------------------------
+class Normal:
+    """normal (Hertz-type) problem of section 2 in the project's form:
+    G(s) + (lam/pi) int_0^1 [F_N(lam(s-t)) + F_N(lam(s+t))] G(t) dt = C1 - s^2,  G(1) = 0;
+    the paper's Phi0 is proportional to G (only ratios are used below)."""
+
+    def __init__(self, body, lam, n=48):
+        self.lam = lam
+        x, wx = leggauss(n)
+        self.t, self.w = (1 + x) / 2, wx / 2
+        self.T = Transform(body.KN, 2 * lam + 2) if lam > 0 else None
+        K = self.kernel(self.t)
+        A = np.eye(n) + K * self.w
+        g1 = np.linalg.solve(A, np.ones(n))
+        g2 = np.linalg.solve(A, self.t ** 2)
+        self.g1, self.g2 = g1, g2
+        self.C1 = self.interp(np.array([1.0]), 1.0, 0.0)[0]   # placeholder, fixed below
+        G1_1 = self._nys(np.array([1.0]), g1, lambda s: np.ones_like(s))[0]
+        G2_1 = self._nys(np.array([1.0]), g2, lambda s: s ** 2)[0]
+        self.C1 = G2_1 / G1_1
+        self.G = self.C1 * g1 - g2
+
+    def kernel(self, s):
+        if self.T is None:
+            return np.zeros((len(s), len(self.t)))
+        p = self.lam * s[:, None]
+        q = self.lam * self.t[None, :]
+        return (self.lam / PI) * (self.T(p - q)[0] + self.T(p + q)[0])
+
+    def _nys(self, s, g, rhs):
+        return rhs(s) - (self.kernel(s) * self.w) @ g
+
+    def interp(self, s, c1=None, dummy=None):
+        if not hasattr(self, "G"):
+            return np.zeros_like(s)
+        return self.C1 * self._nys(s, self.g1, lambda x: np.ones_like(x)) - self._nys(s, self.g2, lambda x: x ** 2)
+
+    def integral(self):
+        return np.dot(self.w, self.G)
+
+
+def microslip(body, lam, gamma, approx="A", n=32, m=40, normal=None):
+    """stiff ('A') or soft ('B') approximation; returns P_x/(f P_z), Delta mu1 a/P_x,
+    (1/2)[tau_zr - tau_ztheta](0)/(P_x/(pi a^2)), delta/f (paper's Tables 4-6)."""
+    nu = body.nu1
+    eps = nu / (2 - nu)
+    nrm = normal or Normal(body, lam)
+    x, wx = leggauss(n)
+    s = gamma * (1 + x) / 2
+    w = gamma * wx / 2
+    xo, wo = leggauss(m)
+    t = gamma + (1 - gamma) * (1 + xo) / 2
+    wt = (1 - gamma) * wo / 2
+    Phi_t = nrm.interp(t)
+    Phi_g = nrm.interp(np.array([gamma]))[0]
+    rows = np.concatenate([s, [gamma]])
+    cols = np.concatenate([s, t])
+    if lam > 0:
+        kXX, kXY, kYX, kYY = reduced_kernels(body, lam, rows, tau=cols)
+    else:
+        kXX = kXY = kYX = kYY = np.zeros((n + 1, n + m))
+    V = volterra_matrix(x, wx)
+    c0 = -4 * np.sqrt(2 / PI)            # RHS of the X rows, Delta/a = 1
+    In, Ii = slice(0, n), slice(n, n + m)
+    # outer (known-shape) columns: X1 = -2 f Phi0, Psi1 = delta t^2 Phi0
+    fX = lam * (kXX[:, Ii] * wt) @ (-2 * Phi_t)
+    dX = lam * (kXY[:, Ii] * wt) @ (t ** 2 * Phi_t)
+    fY = lam * (kYX[:, Ii] * wt) @ (-2 * Phi_t)
+    dY = lam * (kYY[:, Ii] * wt) @ (t ** 2 * Phi_t)
+    aXX = lam * kXX[:, In] * w
+    aXY = lam * kXY[:, In] * w
+    aYX = lam * kYX[:, In] * w
+    aYY = lam * kYY[:, In] * w
+    I = np.eye(n)
+    if approx == "A":
+        N = 2 * n + 2
+        Mtx = np.zeros((N, N))
+        rhs = np.zeros(N)
+        Mtx[:n, :n] = (2 - nu) * I + aXX[:n]
+        Mtx[:n, n:2 * n] = aXY[:n]
+        Mtx[:n, 2 * n] = fX[:n]
+        Mtx[:n, 2 * n + 1] = dX[:n]
+        rhs[:n] = c0
+        Mtx[n:2 * n, :n] = -nu * I + nu * V + aYX[:n]
+        Mtx[n:2 * n, n:2 * n] = 4 * (1 - nu) / (2 - nu) * I + aYY[:n]
+        Mtx[n:2 * n, 2 * n] = fY[:n]
+        Mtx[n:2 * n, 2 * n + 1] = dY[:n]
+        # Nystrom value at gamma: X1(g) = (c0 - row_g . z)/(2-nu) = rX . z + cX
+        rX = -np.concatenate([aXX[n], aXY[n], [fX[n], dX[n]]]) / (2 - nu)
+        cX = c0 / (2 - nu)
+        # Psi1(g) = (2-nu)/(4(1-nu)) [nu X1(g) - nu/g int_0^g X1 - row_g . z]
+        mean = np.concatenate([w / gamma, np.zeros(n), [0, 0]])
+        rowY = np.concatenate([aYX[n], aYY[n], [fY[n], dY[n]]])
+        k = (2 - nu) / (4 * (1 - nu))
+        rP = k * (nu * rX - nu * mean - rowY)
+        cP = k * nu * cX
+        # (42a): X1(g) + 2 f Phi0(g) = 0 ; (42b): Psi1(g) - delta g^2 Phi0(g) = 0
+        Mtx[2 * n] = rX
+        Mtx[2 * n, 2 * n] += 2 * Phi_g
+        rhs[2 * n] = -cX
+        Mtx[2 * n + 1] = rP
+        Mtx[2 * n + 1, 2 * n + 1] -= gamma ** 2 * Phi_g
+        rhs[2 * n + 1] = -cP
+        z = np.linalg.solve(Mtx, rhs)
+        X1, Psi1, f, dlt = z[:n], z[n:2 * n], z[2 * n], z[2 * n + 1]
+        Psi1_g = rP @ z + cP
+    else:
+        N = n + 1
+        Mtx = np.zeros((N, N))
+        rhs = np.zeros(N)
+        Mtx[:n, :n] = (2 - nu) * I + aXX[:n]
+        Mtx[:n, n] = fX[:n]
+        rhs[:n] = c0
+        rX = -np.concatenate([aXX[n], [fX[n]]]) / (2 - nu)
+        cX = c0 / (2 - nu)
+        Mtx[n] = rX
+        Mtx[n, n] += 2 * Phi_g
+        rhs[n] = -cX
+        z = np.linalg.solve(Mtx, rhs)
+        X1, f = z[:n], z[n]
+        Psi1, dlt, Psi1_g = np.zeros(n), 0.0, 0.0
+    Px = -np.sqrt(2 * PI) * (np.dot(w, X1) - 2 * f * np.dot(wt, Phi_t))      # P_x/(mu1 a^2)
+    Pz = 4 * np.sqrt(PI / 2) * nrm.integral()                                 # P_z/(mu1 a^2)
+    # stress at r = 0 from (39c): (1/2)(tau_zr - tau_zth)/mu1 = -(1/sqrt(2pi)) [ ... ]
+    fitX, dfX = legendre_fit(s / gamma, X1)        # on the unit variable u = s/gamma
+    IX = np.sum(w * (dfX(s / gamma) / gamma) / s)
+    IPhi = -Phi_g / gamma + np.dot(wt, Phi_t / t ** 2)
+    IPsi = 2 * np.dot(w, Psi1 / s ** 2) + Psi1_g / gamma
+    IPhi3 = -gamma * Phi_g + 2 * np.dot(wt, Phi_t)
+    tau0 = -(IX - 2 * f * IPhi + eps * IPsi + eps * dlt * IPhi3) / np.sqrt(2 * PI)
+    return {"Px/fPz": Px / (f * Pz), "Delta mu1 a/Px": 1.0 / Px, "tau0": tau0 * PI / Px,
+            "delta/f": dlt / f}
+
+
+def microslip_tables(quick=False):
+    print("== 6. micro-slip (section 4): stiff (A) and soft (B) approximations, a/H = 5")
+    g = [0.2, 0.4, 0.6, 0.8]
+    # Mindlin-Cattaneo check at a/H = 0
+    b = Body(0.0, 0.3)
+    for gm in (0.4, 0.8):
+        r = microslip(b, 0.0, gm, "A")
+        exact = (1 - gm ** 3, 3 * (2 - 0.3) * (1 - gm ** 2) / (16 * (1 - gm ** 3)), -1.5 / (1 + gm + gm * gm))
+        print(f"   a/H = 0, c/a = {gm}: Px/fPz {r['Px/fPz']:.6f} (Cattaneo {exact[0]:.6f}), "
+              f"Delta mu a/Px {r['Delta mu1 a/Px']:.6f} (Mindlin {exact[1]:.6f}), "
+              f"tau(0) {r['tau0']:.6f} ({exact[2]:.6f}), delta/f {r['delta/f']:.1e}")
+    paper = {
+        "Table 4 (G=0, nu1=.3)": (Body(0.0, 0.3), {
+            ("Px/fPz", "A"): [0.994, 0.946, 0.794, 0.475], ("Px/fPz", "B"): [0.994, 0.946, 0.793, 0.475],
+            ("Delta mu1 a/Px", "B"): [0.103, 0.089, 0.075, 0.062],
+            ("tau0", "A"): [-1.660, -1.419, -1.182, -0.972], ("tau0", "B"): [-1.676, -1.433, -1.192, -0.977],
+            ("delta/f", "A"): [-0.202, -0.193, -0.168, -0.139]}),
+        "Table 5 (G=.33, nu1=.33, nu0=.28)": (Body(0.33, 0.33, 0.28), {
+            ("Px/fPz", "B"): [0.993, 0.942, 0.790, 0.480],
+            ("Delta mu1 a/Px", "B"): [0.182, 0.166, 0.147, 0.128],
+            ("tau0", "A"): [-1.415, -1.173, -0.959, -0.779], ("tau0", "B"): [-1.429, -1.186, -0.967, -0.784],
+            ("delta/f", "A"): [-0.151, -0.141, -0.121, -0.099]}),
+        "Table 6 (G=2, nu1=.3, nu0=.28)": (Body(2.0, 0.3, 0.28), {
+            ("Px/fPz", "B"): [0.991, 0.931, 0.779, 0.497],
+            ("Delta mu1 a/Px", "B"): [0.451, 0.423, 0.391, 0.359],
+            ("tau0", "A"): [-1.057, -0.808, -0.629, -0.501], ("tau0", "B"): [-1.047, -0.798, -0.621, -0.495],
+            ("delta/f", "A"): [0.108, 0.104, 0.086, 0.065]}),
+    }
+    for name, (body, ref) in paper.items():
+        nrm = Normal(body, 5.0)
+        res = {ap: [microslip(body, 5.0, gm, ap, normal=nrm) for gm in g] for ap in ("A", "B")}
+        print(f"   {name}, c/a = {g}")
+        for key in ("Px/fPz", "Delta mu1 a/Px", "tau0", "delta/f"):
+            for ap in ("A", "B"):
+                if key == "delta/f" and ap == "B":
+                    continue
+                mine = [r[key] for r in res[ap]]
+                pr = ref.get((key, ap))
+                prs = "   paper " + str(pr) if pr else "   (paper: blank)"
+                print(f"      {key:15s} {ap}: {np.round(mine, 3)}{prs}")
+        cx = solve(body, 5.0, n=48)
+        print(f"      (no slip: C_x mu1 a / 2 = {cx / 2:.4f}, the c/a -> 1 limit of Delta mu1 a/Px)")
+
+
 def main(quick=False):
     check_kernels()
     check_abel()
@@ -477,6 +671,8 @@ def main(quick=False):
         for lam, c in zip(lams, row):
             ref = paper[name][[0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 2.0, 3.0, 4.0, 5.0].index(lam)]
             print(f"      a/H = {lam:3.1f}: {c:.4f}   (paper {ref:.3f}, diff {c - ref:+.4f})")
+    row = [solve(Body(1 / 3, 0.33, 0.28), lam) for lam in (1.0, 2.0, 3.0, 4.0, 5.0)]
+    print(f"   Case 2 with Gamma = 1/3 instead of 0.33, a/H = 1..5: {np.round(row, 4)}")
     # convergence in n at the hardest entry
     c48 = solve(cases["Case 1 (G=0, nu1=.3)"], 5.0, n=48)
     c80 = solve(cases["Case 1 (G=0, nu1=.3)"], 5.0, n=80)
@@ -488,22 +684,39 @@ def main(quick=False):
 
     print("== 4c. thin layer on a rigid base: C_x mu1 a -> (2/pi)(H/a)")
     b1 = Body(0.0, 0.3)
-    lam_list = [5.0, 10.0, 20.0] if quick else [5.0, 10.0, 20.0, 40.0, 80.0]
+    lam_list = [5.0, 10.0, 20.0] if quick else [5.0, 10.0, 20.0, 40.0]
+    if LONG:
+        lam_list.append(80.0)
+    nodes = lambda lam: max(48, int(6 * lam))
+    rat = []
     for lam in lam_list:
-        n = max(48, int(10 * lam))
-        c = solve(b1, lam, n=n, mode="spline" if lam > 5 else "direct")
+        c = solve(b1, lam, n=nodes(lam), mode="spline" if lam > 5 else "direct")
         lim = 2 / (PI * lam)
-        print(f"   a/H = {lam:5.1f} (n={n}): C_x mu1 a = {c:.6f}; (2/pi)H/a = {lim:.6f}; ratio {c / lim:.6f};"
-              f" lambda (1 - ratio) = {lam * (1 - c / lim):.5f}")
+        rat.append(c / lim)
+        print(f"   a/H = {lam:5.1f} (n={nodes(lam)}): C_x mu1 a = {c:.6f}; (2/pi)H/a = {lim:.6f}; ratio {c / lim:.6f};"
+              f" (a/H)(1 - ratio) = {lam * (1 - c / lim):.5f}")
+    L = np.array(lam_list)
+    if len(L) >= 4:
+        # (a/H)(1 - ratio) = c1 - c2 H/a + ...: Richardson on the last two
+        d = L * (1 - np.array(rat))
+        c1 = 2 * d[-1] - d[-2]
+        print(f"   Richardson (last two): ratio = 1 - {c1:.3f} H/a + O((H/a)^2)")
 
     print("== 4d. Gamma > 0, a/H large: C_x mu1 a -> Gamma (2 - nu0)/4")
     for body in (Body(2.0, 0.3, 0.28), Body(0.33, 0.33, 0.28)):
         lim = body.gam * (2 - body.nu0) / 4
+        # first-order perturbation (DERIVATION.md sec. 7): 1 - C/lim ~ -A'(0) ln(a/H) / (pi Gamma (2-nu0) a/H)
+        h = 1e-5
+        Ap = (body.combos()["A"](2 * h) - body.combos()["A"](h)) / h
+        dev = []
         for lam in lam_list:
-            n = max(48, int(10 * lam))
-            c = solve(body, lam, n=n, mode="spline" if lam > 5 else "direct")
-            print(f"   Gamma={body.gam}: a/H = {lam:5.1f} (n={n}): C_x mu1 a = {c:.6f}; limit {lim:.6f};"
-                  f" lambda (1 - C/limit) = {lam * (1 - c / lim):.5f}")
+            c = solve(body, lam, n=nodes(lam), mode="spline" if lam > 5 else "direct")
+            dev.append(lam * (1 - c / lim))
+            print(f"   Gamma={body.gam}: a/H = {lam:5.1f} (n={nodes(lam)}): C_x mu1 a = {c:.6f}; limit {lim:.6f};"
+                  f" (a/H)(1 - C/limit) = {dev[-1]:.5f}")
+        slope = [(dev[i + 1] - dev[i]) / np.log(L[i + 1] / L[i]) for i in range(len(L) - 1)]
+        print(f"   d[(a/H)(1-C/limit)]/d ln(a/H) between successive a/H: {np.round(slope, 4)};"
+              f" predicted -A'(0)/(pi Gamma (2-nu0)) = {-Ap / (PI * body.gam * (2 - body.nu0)):.4f}")
 
     print("== 5. surface tractions, Case 1 and Case 4 at a/H = 1 (normalised by P_x/(pi a^2))")
     rho = np.array([0.0, 0.3, 0.6, 0.9])
@@ -514,6 +727,11 @@ def main(quick=False):
         print(f"   {name}: edge coefficients q0 ~ {e0:.5f}/sqrt(1-rho^2), q2 ~ {e2:.5f} rho^2/sqrt(1-rho^2)")
         print(f"      rho = {rho}:  q0 = {np.round(q0, 5)}  q2 = {np.round(q2, 5)}")
 
+
+    microslip_tables(quick)
+
+
+LONG = "--long" in sys.argv
 
 if __name__ == "__main__":
     main(quick="--quick" in sys.argv)

@@ -1,0 +1,197 @@
+//! the command-line interface of the `coated-contact` binary (parsed with clap).
+//!
+//! `coated-contact coefficients --mu-ratio G --nu1 V1 --nu0 V0 --a-over-h X [--json]` prints
+//! the paper's normal-contact coefficients; with no subcommand it solves the embedded default
+//! case (a hard coating on steel balls) and prints a report in physical units.
+
+use clap::{Parser, Subcommand};
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::materials::{check_non_negative, Materials};
+use crate::normal::{solve_normal, NormalOptions, NormalSolution};
+
+/// command line.
+#[derive(Debug, Parser)]
+#[command(
+    name = "coated-contact",
+    version,
+    about = "contact of two identical coated elastic spheres (normal loading; paper section 2)"
+)]
+pub struct Cli {
+    /// what to do; without a subcommand the embedded default case is solved.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// the dimensionless coefficients C1, C2, C3 of one case.
+    Coefficients(CoefficientsArgs),
+}
+
+/// arguments of `coefficients`; numbers are parsed here so that a bad value is reported with
+/// its option name and valid range.
+#[derive(Debug, clap::Args)]
+pub struct CoefficientsArgs {
+    /// Gamma = mu1/mu0, layer over substrate shear modulus (0: rigid substrate).
+    #[arg(long = "mu-ratio", allow_hyphen_values = true)]
+    pub mu_ratio: String,
+    /// Poisson ratio of the layer, in (-1, 0.5).
+    #[arg(long, allow_hyphen_values = true)]
+    pub nu1: String,
+    /// Poisson ratio of the substrate, in (-1, 0.5) (not needed when --mu-ratio is 0).
+    #[arg(long, allow_hyphen_values = true)]
+    pub nu0: Option<String>,
+    /// a/H, contact radius over layer thickness (>= 0).
+    #[arg(long = "a-over-h", allow_hyphen_values = true)]
+    pub a_over_h: String,
+    /// target relative accuracy of the coefficients, in [1e-13, 1e-2].
+    #[arg(long, default_value = "1e-10", allow_hyphen_values = true)]
+    pub tolerance: String,
+    /// print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// parses a number given for option `name`, naming the option and `range` on failure.
+pub fn parse_number(name: &str, text: &str, range: &str) -> Result<f64> {
+    text.trim()
+        .parse::<f64>()
+        .map_err(|_| Error::invalid(name, format!("'{text}'"), range))
+}
+
+/// the `normal` member of the JSON answer.
+#[derive(Debug, Serialize)]
+pub struct NormalJson {
+    /// $C_1$.
+    pub c1: f64,
+    /// $C_2$.
+    pub c2: f64,
+    /// $C_3$.
+    pub c3: f64,
+    /// relative error estimate of the three.
+    pub error_estimate: f64,
+    /// $r/a$ of the peak pressure.
+    pub peak_location: f64,
+    /// Nystrom nodes used.
+    pub nodes: usize,
+}
+
+/// the JSON answer of `coefficients`.
+#[derive(Debug, Serialize)]
+pub struct CoefficientsJson {
+    /// echo of the inputs.
+    pub mu_ratio: f64,
+    /// echo.
+    pub nu1: f64,
+    /// echo (null for a rigid substrate).
+    pub nu0: Option<f64>,
+    /// echo.
+    pub a_over_h: f64,
+    /// the normal-contact coefficients.
+    pub normal: NormalJson,
+}
+
+fn finite_check(name: &str, v: f64) -> Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::not_converged(name, "the result is not finite"))
+    }
+}
+
+/// runs `coefficients`, returning the text to print.
+pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
+    let mu_ratio = parse_number("--mu-ratio", &args.mu_ratio, "a finite number >= 0")?;
+    check_non_negative("--mu-ratio", mu_ratio)?;
+    let nu1 = parse_number("--nu1", &args.nu1, crate::materials::NU_RANGE)?;
+    crate::materials::check_poisson("--nu1", nu1)?;
+    let nu0 = if mu_ratio == 0.0 {
+        match &args.nu0 {
+            Some(t) => {
+                let v = parse_number("--nu0", t, crate::materials::NU_RANGE)?;
+                crate::materials::check_poisson("--nu0", v)?;
+                None
+            }
+            None => None,
+        }
+    } else {
+        let t = args.nu0.as_deref().ok_or_else(|| {
+            Error::invalid(
+                "--nu0",
+                "(missing)",
+                "a finite number in (-1, 0.5); required unless --mu-ratio is 0",
+            )
+        })?;
+        let v = parse_number("--nu0", t, crate::materials::NU_RANGE)?;
+        Some(crate::materials::check_poisson("--nu0", v)?)
+    };
+    let a_over_h = parse_number("--a-over-h", &args.a_over_h, "a finite number >= 0")?;
+    check_non_negative("--a-over-h", a_over_h)?;
+    let tolerance = parse_number("--tolerance", &args.tolerance, "a number in [1e-13, 1e-2]")?;
+    if !(1e-13..=1e-2).contains(&tolerance) {
+        return Err(Error::invalid(
+            "--tolerance",
+            tolerance,
+            "a number in [1e-13, 1e-2]",
+        ));
+    }
+    let materials = Materials::new(mu_ratio, nu1, nu0.unwrap_or(0.0))?;
+    let options = NormalOptions {
+        tolerance,
+        ..NormalOptions::default()
+    };
+    let s = solve_normal(&materials, a_over_h, &options)?;
+    for (n, v) in [("C1", s.c1), ("C2", s.c2), ("C3", s.c3)] {
+        finite_check(n, v)?;
+    }
+    if args.json {
+        let j = CoefficientsJson {
+            mu_ratio,
+            nu1,
+            nu0,
+            a_over_h,
+            normal: NormalJson {
+                c1: s.c1,
+                c2: s.c2,
+                c3: s.c3,
+                error_estimate: s.error_estimate,
+                peak_location: s.peak_location,
+                nodes: s.nodes,
+            },
+        };
+        Ok(serde_json::to_string_pretty(&j).expect("serialisable"))
+    } else {
+        Ok(coefficient_table(&s))
+    }
+}
+
+/// a readable table of one solution.
+pub fn coefficient_table(s: &NormalSolution) -> String {
+    let m = &s.materials;
+    let sub = if m.is_rigid_substrate() {
+        "rigid substrate".to_string()
+    } else {
+        format!("nu0 = {}", m.nu0)
+    };
+    format!(
+        "normal contact of two identical coated spheres\n\
+         materials: mu1/mu0 = {}, nu1 = {}, {sub}; a/H = {}\n\
+         \n\
+         C1 (approach,       delta = C1 a^2/R)                     {:.10}\n\
+         C2 (contact radius, a/R = C2 [2(1-nu1)Pz/(pi a^2 mu1)])   {:.10}\n\
+         C3 (peak pressure,  p_max = C3 Pz/(pi a^2))               {:.10}   at r/a = {:.4}\n\
+         relative error estimate {:.1e} ({} Nystrom nodes; R is the effective radius of the pair)\n",
+        m.mu_ratio,
+        m.nu1,
+        s.a_over_h,
+        s.c1,
+        s.c2,
+        s.c3,
+        s.peak_location,
+        s.error_estimate,
+        s.nodes
+    )
+}
