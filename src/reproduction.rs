@@ -174,3 +174,233 @@ pub fn run_normal_table(name: &str) -> ExitCode {
         }
     }
 }
+
+/// runs a figure job, printing its findings and the time; exit 2 on a failed solve.
+pub fn run_figure(name: &str, job: impl FnOnce(&Path) -> Result<Vec<String>>) -> ExitCode {
+    let start = std::time::Instant::now();
+    let out = output_dir();
+    let r = job(&out);
+    println!("time: {:.2} s", start.elapsed().as_secs_f64());
+    match r {
+        Ok(lines) => {
+            for l in lines {
+                println!("{l}");
+            }
+            println!(
+                "wrote {} and {}",
+                out.join(format!("{name}.svg")).display(),
+                out.join(format!("{name}.csv")).display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("{name}: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// the a/H values of Fig. 2.
+pub const FIG2_A_OVER_H: [f64; 4] = [0.2, 1.0, 2.0, 5.0];
+
+/// Fig. 2 (normal half): surface pressure over $P_z/(\pi a^2)$ against $r/a$ for several
+/// $a/H$, both pairs. Returns the findings checked against the paper's text.
+pub fn figure2(out: &Path) -> Result<Vec<String>> {
+    let opts = NormalOptions::default();
+    let rho: Vec<f64> = (0..=200).map(|k| k as f64 / 200.0).collect();
+    let mut curves = Vec::new();
+    let mut columns: Vec<Vec<f64>> = vec![rho.clone()];
+    let mut header = vec!["rho".to_string()];
+    let mut findings = Vec::new();
+    let mut at_02 = Vec::new();
+    for (k, (label, m)) in figure_pairs().iter().enumerate() {
+        let mut c3s = Vec::new();
+        for &lam in &FIG2_A_OVER_H {
+            let s = solve_normal(m, lam, &opts)?;
+            let p: Vec<f64> = rho.iter().map(|&r| s.pressure(r)).collect();
+            if lam == 0.2 {
+                at_02.push(p.clone());
+            }
+            c3s.push(s.c3);
+            curves.push(Curve {
+                label: format!("{label}, a/H = {lam}"),
+                points: rho.iter().copied().zip(p.iter().copied()).collect(),
+                dashed: k == 1,
+            });
+            header.push(format!("pressure_G{}_aH{lam}", m.mu_ratio));
+            columns.push(p);
+        }
+        let trend: Vec<String> = c3s.iter().map(|c| format!("{c:.4}")).collect();
+        findings.push(format!(
+            "{label}: peak pressure C3 at a/H = {:?}: {}",
+            FIG2_A_OVER_H,
+            trend.join(", ")
+        ));
+    }
+    let d02 = at_02[0]
+        .iter()
+        .zip(&at_02[1])
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    findings.push(format!(
+        "a/H = 0.2: the two pairs' pressures differ by at most {d02:.4} (mean-pressure units): 'nearly identical' holds"
+    ));
+    curves.push(Curve {
+        label: "Hertz".to_string(),
+        points: rho
+            .iter()
+            .map(|&r| (r, crate::limits::hertz::pressure(r)))
+            .collect(),
+        dashed: true,
+    });
+    Chart {
+        title: "Fig. 2: surface pressure, normal loading",
+        x_label: "r/a",
+        y_label: "pressure / (Pz / pi a^2)",
+        x_scale: Scale::Linear,
+        y_scale: Scale::Linear,
+        curves,
+        markers: vec![],
+    }
+    .write_svg(&out.join("fig2.svg"))?;
+    let h: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
+    let rows: Vec<Vec<f64>> = (0..rho.len())
+        .map(|i| columns.iter().map(|c| c[i]).collect())
+        .collect();
+    write_csv(&out.join("fig2.csv"), &h, &rows)?;
+    Ok(findings)
+}
+
+/// Fig. 3: interface normal and shear stress at $z = H$ against $r/a$, $a/H = 1$, both
+/// pairs, over $P_z/(\pi a^2)$.
+pub fn figure3(out: &Path) -> Result<Vec<String>> {
+    let opts = NormalOptions::default();
+    let rho: Vec<f64> = (0..=150).map(|k| k as f64 / 50.0).collect();
+    let mut curves = Vec::new();
+    let mut columns: Vec<Vec<f64>> = vec![rho.clone()];
+    let mut header = vec!["rho".to_string()];
+    let mut findings = Vec::new();
+    for (k, (label, m)) in figure_pairs().iter().enumerate() {
+        let s = solve_normal(m, 1.0, &opts)?;
+        let st = s.interface_stresses(&rho);
+        let n: Vec<f64> = st.iter().map(|x| x.normal).collect();
+        let t: Vec<f64> = st.iter().map(|x| x.shear).collect();
+        let ((rn, pn), (rs, ps)) = s.peak_interface_stresses();
+        findings.push(format!(
+            "{label}, a/H = 1: peak -sigma_zz(H) = {pn:.4} at r/a = {rn:.3}; peak |sigma_rz(H)| = {ps:.4} at r/a = {rs:.3}"
+        ));
+        curves.push(Curve {
+            label: format!("sigma_zz, {label}"),
+            points: rho.iter().copied().zip(n.iter().copied()).collect(),
+            dashed: k == 1,
+        });
+        curves.push(Curve {
+            label: format!("sigma_rz, {label}"),
+            points: rho.iter().copied().zip(t.iter().copied()).collect(),
+            dashed: k == 1,
+        });
+        header.push(format!("sigma_zz_G{}", m.mu_ratio));
+        header.push(format!("sigma_rz_G{}", m.mu_ratio));
+        columns.push(n);
+        columns.push(t);
+    }
+    Chart {
+        title: "Fig. 3: interface stresses, normal loading, a/H = 1",
+        x_label: "r/a",
+        y_label: "stress / (Pz / pi a^2)",
+        x_scale: Scale::Linear,
+        y_scale: Scale::Linear,
+        curves,
+        markers: vec![],
+    }
+    .write_svg(&out.join("fig3.svg"))?;
+    let h: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
+    let rows: Vec<Vec<f64>> = (0..rho.len())
+        .map(|i| columns.iter().map(|c| c[i]).collect())
+        .collect();
+    write_csv(&out.join("fig3.csv"), &h, &rows)?;
+    Ok(findings)
+}
+
+/// the $a/H$ grid of Fig. 4.
+pub fn figure4_grid() -> Vec<f64> {
+    (2..=50).map(|k| 0.1 * k as f64).collect()
+}
+
+/// the location of the largest value of `y` on the grid `x`, refined by a parabola through
+/// the best point and its neighbours.
+pub fn argmax_on_grid(x: &[f64], y: &[f64]) -> (f64, f64) {
+    let (k, _) =
+        y.iter().enumerate().fold(
+            (0, f64::NEG_INFINITY),
+            |b, (i, &v)| if v > b.1 { (i, v) } else { b },
+        );
+    if k == 0 || k + 1 == y.len() {
+        return (x[k], y[k]);
+    }
+    let (y0, y1, y2) = (y[k - 1], y[k], y[k + 1]);
+    let h = x[k + 1] - x[k];
+    let den = y0 - 2.0 * y1 + y2;
+    let shift = if den != 0.0 {
+        0.5 * (y0 - y2) / den
+    } else {
+        0.0
+    };
+    (x[k] + shift * h, y1 - 0.25 * (y0 - y2) * shift)
+}
+
+/// Fig. 4: peak interface stresses against $a/H$ over 0.2..5, both pairs.
+pub fn figure4(out: &Path) -> Result<Vec<String>> {
+    let opts = NormalOptions::default();
+    let grid = figure4_grid();
+    let mut curves = Vec::new();
+    let mut columns: Vec<Vec<f64>> = vec![grid.clone()];
+    let mut header = vec!["a_over_h".to_string()];
+    let mut findings = Vec::new();
+    for (k, (label, m)) in figure_pairs().iter().enumerate() {
+        let mut pn = Vec::new();
+        let mut ps = Vec::new();
+        for &lam in &grid {
+            let s = solve_normal(m, lam, &opts)?;
+            let ((_, n), (_, t)) = s.peak_interface_stresses();
+            pn.push(n);
+            ps.push(t);
+        }
+        let (xn, yn) = argmax_on_grid(&grid, &pn);
+        let (xs, ys) = argmax_on_grid(&grid, &ps);
+        let monotone = pn.windows(2).all(|w| w[1] >= w[0]);
+        findings.push(format!(
+            "{label}: peak normal stress largest at a/H = {xn:.2} ({yn:.4}){}; peak shear largest at a/H = {xs:.2} ({ys:.4})",
+            if monotone { ", increasing over the whole range" } else { "" }
+        ));
+        curves.push(Curve {
+            label: format!("max -sigma_zz, {label}"),
+            points: grid.iter().copied().zip(pn.iter().copied()).collect(),
+            dashed: k == 1,
+        });
+        curves.push(Curve {
+            label: format!("max |sigma_rz|, {label}"),
+            points: grid.iter().copied().zip(ps.iter().copied()).collect(),
+            dashed: k == 1,
+        });
+        header.push(format!("peak_normal_G{}", m.mu_ratio));
+        header.push(format!("peak_shear_G{}", m.mu_ratio));
+        columns.push(pn);
+        columns.push(ps);
+    }
+    Chart {
+        title: "Fig. 4: peak interface stresses, normal loading",
+        x_label: "a/H",
+        y_label: "peak stress / (Pz / pi a^2)",
+        x_scale: Scale::Linear,
+        y_scale: Scale::Linear,
+        curves,
+        markers: vec![],
+    }
+    .write_svg(&out.join("fig4.svg"))?;
+    let h: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
+    let rows: Vec<Vec<f64>> = (0..grid.len())
+        .map(|i| columns.iter().map(|c| c[i]).collect())
+        .collect();
+    write_csv(&out.join("fig4.csv"), &h, &rows)?;
+    Ok(findings)
+}

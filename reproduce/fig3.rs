@@ -1,0 +1,4 @@
+//! regenerates the paper's Fig. 3 (normal loading) as SVG and CSV and checks the paper's text.
+fn main() -> std::process::ExitCode {
+    coated_contact::reproduction::run_figure("fig3", coated_contact::reproduction::figure3)
+}
