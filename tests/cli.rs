@@ -1,0 +1,165 @@
+//! the command-line interface: the `coefficients` query's JSON keys, and clean refusals of bad
+//! input (a message naming the option and its valid range, exit status 2, never a panic).
+
+use std::process::Command;
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_coated-contact"))
+        .args(args)
+        .output()
+        .expect("binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn coefficients_json_has_the_public_keys_and_matches_the_library() {
+    let (code, out, err) = run(&[
+        "coefficients",
+        "--mu-ratio",
+        "0.5",
+        "--nu1",
+        "0.25",
+        "--nu0",
+        "0.35",
+        "--a-over-h",
+        "2.5",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "stderr: {err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON object");
+    let n = &v["normal"];
+    let m = coated_contact::Materials::new(0.5, 0.25, 0.35).unwrap();
+    let s = coated_contact::normal::solve_normal(&m, 2.5, &Default::default()).unwrap();
+    for (k, x) in [("c1", s.c1), ("c2", s.c2), ("c3", s.c3)] {
+        let got = n[k].as_f64().expect(k);
+        assert!((got - x).abs() <= 1e-14 * x.abs(), "{k}: {got} vs {x}");
+    }
+    assert!(n["error_estimate"].as_f64().unwrap() < 1e-8);
+}
+
+#[test]
+fn rigid_substrate_needs_no_nu0_and_the_table_is_readable() {
+    let (code, out, _) = run(&[
+        "coefficients",
+        "--mu-ratio",
+        "0",
+        "--nu1",
+        "0.3",
+        "--a-over-h",
+        "1",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("C1") && out.contains("0.6476223"), "{out}");
+}
+
+#[test]
+fn bad_input_is_refused_with_the_option_and_its_range() {
+    let cases: [(&[&str], &str); 7] = [
+        (
+            &["--mu-ratio", "-1", "--nu1", "0.3", "--a-over-h", "1"],
+            "--mu-ratio",
+        ),
+        (
+            &[
+                "--mu-ratio",
+                "inf",
+                "--nu1",
+                "0.3",
+                "--nu0",
+                "0.2",
+                "--a-over-h",
+                "1",
+            ],
+            "--mu-ratio",
+        ),
+        (
+            &[
+                "--mu-ratio",
+                "2",
+                "--nu1",
+                "0.5",
+                "--nu0",
+                "0.2",
+                "--a-over-h",
+                "1",
+            ],
+            "(-1, 0.5)",
+        ),
+        (
+            &[
+                "--mu-ratio",
+                "2",
+                "--nu1",
+                "abc",
+                "--nu0",
+                "0.2",
+                "--a-over-h",
+                "1",
+            ],
+            "--nu1",
+        ),
+        (
+            &["--mu-ratio", "2", "--nu1", "0.3", "--a-over-h", "1"],
+            "--nu0",
+        ),
+        (
+            &[
+                "--mu-ratio",
+                "2",
+                "--nu1",
+                "0.3",
+                "--nu0",
+                "0.2",
+                "--a-over-h",
+                "NaN",
+            ],
+            "--a-over-h",
+        ),
+        (
+            &[
+                "--mu-ratio",
+                "2",
+                "--nu1",
+                "0.3",
+                "--nu0",
+                "-1.5",
+                "--a-over-h",
+                "1",
+            ],
+            "--nu0",
+        ),
+    ];
+    for (args, needle) in cases {
+        let mut full = vec!["coefficients"];
+        full.extend_from_slice(args);
+        let (code, out, err) = run(&full);
+        assert_eq!(code, 2, "{args:?}: exit {code}, stdout {out}");
+        assert!(
+            err.contains(needle) && err.contains("expected"),
+            "{args:?}: {err}"
+        );
+        assert!(
+            !err.contains("panicked") && !out.contains("NaN"),
+            "{args:?}"
+        );
+    }
+}
+
+#[test]
+fn default_run_prints_a_physical_report() {
+    let (code, out, err) = run(&[]);
+    assert_eq!(code, 0, "{err}");
+    for k in [
+        "contact radius",
+        "relative approach",
+        "peak pressure",
+        "C1 =",
+    ] {
+        assert!(out.contains(k), "missing {k}: {out}");
+    }
+    assert!(!out.contains("NaN") && !out.contains("inf"));
+}

@@ -1,0 +1,65 @@
+//! the reproduced tables: no entry differs from the paper by more than one unit of its last
+//! printed digit unless the reference file explains it, and every explained entry really is
+//! outside (a stale explanation would hide a change); the committed CSV is a regression
+//! reference.
+
+use coated_contact::normal::{solve_normal, NormalOptions};
+use coated_contact::reference::paper;
+use coated_contact::report::Verdict;
+use coated_contact::reproduction::{normal_table, table_materials};
+
+#[test]
+fn tables_1_and_2_have_no_unexplained_mismatch() {
+    let p = paper();
+    for name in ["table1", "table2"] {
+        let t = normal_table(name, &NormalOptions::default()).unwrap();
+        let mut known = 0;
+        for e in &t.entries {
+            assert_ne!(
+                e.verdict,
+                Verdict::Mismatch,
+                "{name} {} {}: {}",
+                e.row,
+                e.column,
+                e.computed
+            );
+            if matches!(e.verdict, Verdict::KnownDiscrepancy(_)) {
+                known += 1;
+            }
+        }
+        let recorded = p
+            .known_discrepancies
+            .iter()
+            .filter(|d| d.table == name)
+            .count();
+        assert_eq!(
+            known, recorded,
+            "{name}: every recorded discrepancy must still be one"
+        );
+    }
+}
+
+#[test]
+fn committed_table_csv_is_reproduced() {
+    // figures/table1.csv and table2.csv were written by reproduce_table1/2; the solutions are
+    // converged to 1e-10, so rows must agree to 1e-9 relative
+    let p = paper();
+    for name in ["table1", "table2"] {
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("figures/{name}.csv"));
+        let text = std::fs::read_to_string(&path).expect("committed CSV");
+        let m = table_materials(p.table(name).unwrap()).unwrap();
+        for line in text.lines().skip(1).step_by(17) {
+            let v: Vec<f64> = line.split(',').map(|x| x.trim().parse().unwrap()).collect();
+            let s = solve_normal(&m, v[0], &NormalOptions::default()).unwrap();
+            for (k, x) in [(1, s.c1), (2, s.c2), (3, s.c3)] {
+                assert!(
+                    (v[k] - x).abs() <= 1e-9 * x.abs(),
+                    "{name} a/H {}: col {k} {} vs {x}",
+                    v[0],
+                    v[k]
+                );
+            }
+        }
+    }
+}
