@@ -1,5 +1,6 @@
 //! the maximum of a smooth function on an interval: a uniform grid, then golden-section
-//! refinement around the best grid point (to $10^{-10}$ in $x$).
+//! refinement around the best grid point (to $10^{-8}$ in $x$, so the value is exact to
+//! rounding at a smooth maximum).
 
 /// $(x^*, f(x^*))$ maximising `f` on `[lo, hi]` sampled at `points` grid points.
 pub fn maximize(f: impl Fn(f64) -> f64, lo: f64, hi: f64, points: usize) -> (f64, f64) {
@@ -21,7 +22,8 @@ pub fn maximize(f: impl Fn(f64) -> f64, lo: f64, hi: f64, points: usize) -> (f64
     let mut x1 = b - phi * (b - a);
     let mut x2 = a + phi * (b - a);
     let (mut f1, mut f2) = (f(x1), f(x2));
-    while b - a > 1e-10 * (1.0 + hi.abs().max(lo.abs())) {
+    // 1e-8 in x puts the value within ~p'' 1e-16 of the maximum
+    while b - a > 1e-8 * (1.0 + hi.abs().max(lo.abs())) {
         if f1 < f2 {
             a = x1;
             x1 = x2;

@@ -135,9 +135,9 @@ fn solve_level(lambda: f64, transform: Option<&CosineTransform>, n: usize) -> Re
     let sol = solve_system("normal-contact Nystrom system", &a, &rhs)?;
     let g1: Vec<f64> = (0..n).map(|i| sol[(i, 0)]).collect();
     let g2: Vec<f64> = (0..n).map(|i| sol[(i, 1)]).collect();
-    // Nystrom interpolants of G_k and G_k'
-    let interp = |x: f64, u: &[f64], rhs: f64| -> f64 {
-        rhs - factor * (0..n).map(|j| w[j] * kern(x, s[j]) * u[j]).sum::<f64>()
+    // Nystrom interpolant: G_k(x) = f_k(x) - (lambda/pi) sum_j w_j k(x, tau_j) G_k(tau_j)
+    let sum_at = |x: f64, u: &[f64]| -> f64 {
+        factor * (0..n).map(|j| w[j] * kern(x, s[j]) * u[j]).sum::<f64>()
     };
     let dkern = |x: f64, y: f64| -> f64 {
         match transform {
@@ -145,11 +145,10 @@ fn solve_level(lambda: f64, transform: Option<&CosineTransform>, n: usize) -> Re
             None => 0.0,
         }
     };
-    let dinterp = |x: f64, u: &[f64], drhs: f64| -> f64 {
-        drhs - factor * (0..n).map(|j| w[j] * dkern(x, s[j]) * u[j]).sum::<f64>()
-    };
-    let c1 = interp(1.0, &g2, 1.0) / interp(1.0, &g1, 1.0);
-    let integral_g: f64 = (0..n).map(|i| w[i] * (c1 * g1[i] - g2[i])).sum();
+    let c1 = (1.0 - sum_at(1.0, &g2)) / (1.0 - sum_at(1.0, &g1));
+    // G = C1 G1 - G2 at the nodes; its interpolant and derivative need one kernel sum each
+    let g: Vec<f64> = (0..n).map(|i| c1 * g1[i] - g2[i]).collect();
+    let integral_g: f64 = (0..n).map(|i| w[i] * g[i]).sum();
     if !(c1.is_finite() && integral_g.is_finite() && integral_g > 0.0) {
         return Err(Error::not_converged(
             "normal-contact solution",
@@ -158,13 +157,10 @@ fn solve_level(lambda: f64, transform: Option<&CosineTransform>, n: usize) -> Re
     }
     let degree = (n + 16).max(24);
     let xs = ChebSeries::lobatto_points(0.0, 1.0, degree);
-    let gv: Vec<f64> = xs
-        .iter()
-        .map(|&x| c1 * interp(x, &g1, 1.0) - interp(x, &g2, x * x))
-        .collect();
+    let gv: Vec<f64> = xs.iter().map(|&x| c1 - x * x - sum_at(x, &g)).collect();
     let dgv: Vec<f64> = xs
         .iter()
-        .map(|&x| c1 * dinterp(x, &g1, 0.0) - dinterp(x, &g2, 2.0 * x))
+        .map(|&x| -2.0 * x - factor * (0..n).map(|j| w[j] * dkern(x, s[j]) * g[j]).sum::<f64>())
         .collect();
     let g = ChebSeries::from_lobatto_values(0.0, 1.0, &gv);
     let dg = ChebSeries::from_lobatto_values(0.0, 1.0, &dgv);
@@ -214,8 +210,9 @@ pub fn solve_normal(
     let body = LayeredBody::new(materials);
     let transform = normal_transform(&body, a_over_h, options.beta_rule);
     let t = transform.as_deref();
-    // about 8 lambda nodes on [-1, 1] resolve a kernel analytic in |Im sigma| < 2/lambda
-    let mut n = options.n_start.max((2.0 * a_over_h).ceil() as usize).max(2);
+    // about 8 lambda nodes on [-1, 1] (4 lambda half-range nodes) resolve a kernel analytic
+    // in |Im sigma| < 2/lambda; start a little below that
+    let mut n = options.n_start.max((3.0 * a_over_h).ceil() as usize).max(2);
     let mut coarse = solve_level(a_over_h, t, n)?;
     loop {
         let fine_n = 2 * n;
