@@ -200,6 +200,16 @@ pub fn run_figure(name: &str, job: impl FnOnce(&Path) -> Result<Vec<String>>) ->
     }
 }
 
+/// writes equally long columns as a CSV table with the given header.
+fn write_columns(path: &Path, header: &[String], columns: &[Vec<f64>]) -> Result<()> {
+    let h: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
+    let len = columns.first().map_or(0, |c| c.len());
+    let rows: Vec<Vec<f64>> = (0..len)
+        .map(|i| columns.iter().map(|c| c[i]).collect())
+        .collect();
+    write_csv(path, &h, &rows)
+}
+
 /// the a/H values of Fig. 2.
 pub const FIG2_A_OVER_H: [f64; 4] = [0.2, 1.0, 2.0, 5.0];
 
@@ -262,11 +272,7 @@ pub fn figure2(out: &Path) -> Result<Vec<String>> {
         markers: vec![],
     }
     .write_svg(&out.join("fig2.svg"))?;
-    let h: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
-    let rows: Vec<Vec<f64>> = (0..rho.len())
-        .map(|i| columns.iter().map(|c| c[i]).collect())
-        .collect();
-    write_csv(&out.join("fig2.csv"), &h, &rows)?;
+    write_columns(&out.join("fig2.csv"), &header, &columns)?;
     Ok(findings)
 }
 
@@ -313,11 +319,7 @@ pub fn figure3(out: &Path) -> Result<Vec<String>> {
         markers: vec![],
     }
     .write_svg(&out.join("fig3.svg"))?;
-    let h: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
-    let rows: Vec<Vec<f64>> = (0..rho.len())
-        .map(|i| columns.iter().map(|c| c[i]).collect())
-        .collect();
-    write_csv(&out.join("fig3.csv"), &h, &rows)?;
+    write_columns(&out.join("fig3.csv"), &header, &columns)?;
     Ok(findings)
 }
 
@@ -397,10 +399,6 @@ pub fn figure4(out: &Path) -> Result<Vec<String>> {
         markers: vec![],
     }
     .write_svg(&out.join("fig4.svg"))?;
-    let h: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
-    let rows: Vec<Vec<f64>> = (0..grid.len())
-        .map(|i| columns.iter().map(|c| c[i]).collect())
-        .collect();
-    write_csv(&out.join("fig4.csv"), &h, &rows)?;
+    write_columns(&out.join("fig4.csv"), &header, &columns)?;
     Ok(findings)
 }
