@@ -716,7 +716,8 @@ def main(quick=False):
                   f" (a/H)(1 - C/limit) = {dev[-1]:.5f}")
         slope = [(dev[i + 1] - dev[i]) / np.log(L[i + 1] / L[i]) for i in range(len(L) - 1)]
         print(f"   d[(a/H)(1-C/limit)]/d ln(a/H) between successive a/H: {np.round(slope, 4)};"
-              f" predicted -A'(0)/(pi Gamma (2-nu0)) = {-Ap / (PI * body.gam * (2 - body.nu0)):.4f}")
+              f" first-order asymptotic slope -A'(0)/(pi Gamma (2-nu0)) = {-Ap / (PI * body.gam * (2 - body.nu0)):.4f}"
+              f" (A'(0) = {Ap:.4f}; agreement only ~10-20% at these a/H, see DERIVATION.md sec. 9)")
 
     print("== 5. surface tractions, Case 1 and Case 4 at a/H = 1 (normalised by P_x/(pi a^2))")
     rho = np.array([0.0, 0.3, 0.6, 0.9])
