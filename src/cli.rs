@@ -10,13 +10,14 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::materials::{check_non_negative, Materials};
 use crate::normal::{solve_normal, NormalOptions, NormalSolution};
+use crate::tangential::{solve_tangential, TangentialOptions};
 
 /// command line.
 #[derive(Debug, Parser)]
 #[command(
     name = "coated-contact",
     version,
-    about = "contact of two identical coated elastic spheres (normal loading; paper section 2)"
+    about = "contact of two identical coated elastic spheres (normal and tangential loading)"
 )]
 pub struct Cli {
     /// what to do; without a subcommand the embedded default case is solved.
@@ -50,6 +51,9 @@ pub struct CoefficientsArgs {
     /// target relative accuracy of the coefficients, in [1e-13, 1e-2].
     #[arg(long, default_value = "1e-10", allow_hyphen_values = true)]
     pub tolerance: String,
+    /// also solve the no-slip tangential problem (initial compliance, paper section 3).
+    #[arg(long)]
+    pub tangential: bool,
     /// print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -92,6 +96,20 @@ pub struct CoefficientsJson {
     pub a_over_h: f64,
     /// the normal-contact coefficients.
     pub normal: NormalJson,
+    /// the tangential no-slip result, when `--tangential` is given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tangential: Option<TangentialJson>,
+}
+
+/// the `tangential` member of the JSON answer.
+#[derive(Debug, Serialize)]
+pub struct TangentialJson {
+    /// $C_x\mu_1 a = 2\Delta\mu_1 a/P_x$ (the paper's Table 3 quantity).
+    pub compliance: f64,
+    /// relative error estimate.
+    pub error_estimate: f64,
+    /// Nystrom nodes used (per unknown function).
+    pub nodes: usize,
 }
 
 fn finite_check(name: &str, v: f64) -> Result<f64> {
@@ -147,6 +165,18 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
     for (n, v) in [("C1", s.c1), ("C2", s.c2), ("C3", s.c3)] {
         finite_check(n, v)?;
     }
+    // nothing tangential is computed unless asked for
+    let t = if args.tangential {
+        let o = TangentialOptions {
+            tolerance,
+            ..TangentialOptions::default()
+        };
+        let t = solve_tangential(&materials, a_over_h, &o)?;
+        finite_check("tangential compliance", t.compliance)?;
+        Some(t)
+    } else {
+        None
+    };
     if args.json {
         let j = CoefficientsJson {
             mu_ratio,
@@ -161,10 +191,22 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 peak_location: s.peak_location,
                 nodes: s.nodes,
             },
+            tangential: t.as_ref().map(|t| TangentialJson {
+                compliance: t.compliance,
+                error_estimate: t.error_estimate,
+                nodes: t.nodes,
+            }),
         };
         Ok(serde_json::to_string_pretty(&j).expect("serialisable"))
     } else {
-        Ok(coefficient_table(&s))
+        let mut text = coefficient_table(&s);
+        if let Some(t) = &t {
+            text.push_str(&format!(
+                "\ntangential, no slip: C_x mu1 a = 2 Delta mu1 a / P_x = {:.10}   (relative error estimate {:.1e})\n",
+                t.compliance, t.error_estimate
+            ));
+        }
+        Ok(text)
     }
 }
 

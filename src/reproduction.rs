@@ -11,6 +11,7 @@ use crate::normal::{solve_normal, NormalOptions, NormalSolution};
 use crate::plot::{write_csv, write_panels, Chart, Curve, Markers, Scale};
 use crate::reference::{paper, row_key, Table};
 use crate::report::{all_accounted_for, format_entries, judge, Entry};
+use crate::tangential::{solve_tangential, TangentialOptions, TangentialSolution};
 
 /// the output folder: `--out DIR` on the command line, else `figures/` of the crate.
 pub fn output_dir() -> PathBuf {
@@ -401,4 +402,143 @@ pub fn figure4(out: &Path) -> Result<Vec<String>> {
     .write_svg(&out.join("fig4.svg"))?;
     write_columns(&out.join("fig4.csv"), &header, &columns)?;
     Ok(findings)
+}
+
+/// the material pairs of a table with one pair per column (Table 3), in column order.
+pub fn table_cases(table: &Table) -> Result<Vec<(String, Materials)>> {
+    let cases = table.cases.as_ref().ok_or_else(|| {
+        crate::Error::invalid("reference table", &table.provenance, "a table with cases")
+    })?;
+    let columns = table.columns.clone().unwrap_or_default();
+    columns
+        .iter()
+        .map(|c| {
+            let m = cases.get(c).ok_or_else(|| {
+                crate::Error::invalid("reference table column", c, "a listed case")
+            })?;
+            Ok((
+                c.clone(),
+                Materials::new(m.mu_ratio, m.nu1, m.nu0.unwrap_or(0.0))?,
+            ))
+        })
+        .collect()
+}
+
+/// the computed Table 3 (initial tangential compliance) and its comparison.
+pub struct TangentialTable {
+    /// solutions by case (column) then row.
+    pub solutions: Vec<Vec<TangentialSolution>>,
+    /// every compared entry.
+    pub entries: Vec<Entry>,
+}
+
+/// computes every entry of Table 3 and compares it with the paper.
+pub fn tangential_table(options: &TangentialOptions) -> Result<TangentialTable> {
+    let paper = paper();
+    let table = paper.table("table3").ok_or_else(|| {
+        crate::Error::invalid("table", "table3", "present in reference/paper.json")
+    })?;
+    let cases = table_cases(table)?;
+    let mut solutions = vec![Vec::new(); cases.len()];
+    let mut entries = Vec::new();
+    for row in &table.rows {
+        let lam = row.a_over_h.unwrap_or(0.0);
+        let key = row_key(row);
+        for (k, (col, m)) in cases.iter().enumerate() {
+            let s = solve_tangential(m, lam, options)?;
+            entries.push(judge(
+                &paper,
+                "table3",
+                &key,
+                &format!("a/H = {key}"),
+                col,
+                s.compliance,
+                row.values.get(col).map(|s| s.as_str()),
+            ));
+            solutions[k].push(s);
+        }
+    }
+    Ok(TangentialTable { solutions, entries })
+}
+
+/// `reproduce_table3`: prints the comparison, writes `table3.csv` (fine a/H grid, four cases)
+/// and `table3.svg`; exit status as for the normal tables.
+pub fn run_tangential_table() -> ExitCode {
+    let start = std::time::Instant::now();
+    let out = output_dir();
+    let options = TangentialOptions::default();
+    let result = (|| -> Result<bool> {
+        let t = tangential_table(&options)?;
+        let paper = paper();
+        let table = paper.table("table3").expect("exists");
+        println!(
+            "{}",
+            format_entries(
+                &format!("table3: C_x mu1 a ({})", table.provenance),
+                &t.entries
+            )
+        );
+        let worst = t
+            .solutions
+            .iter()
+            .flatten()
+            .fold(0.0f64, |m, s| m.max(s.error_estimate));
+        println!("largest error estimate of an entry: {worst:.1e} (relative, N against 2N)");
+        let cases = table_cases(table)?;
+        let grid: Vec<f64> = (0..=100).map(|k| 0.05 * k as f64).collect();
+        let mut columns = vec![grid.clone()];
+        let mut header = vec!["a_over_h".to_string()];
+        let mut curves = Vec::new();
+        let mut markers = Vec::new();
+        for (col, m) in &cases {
+            let mut c = Vec::new();
+            for &lam in &grid {
+                c.push(solve_tangential(m, lam, &options)?.compliance);
+            }
+            curves.push(Curve {
+                label: format!("{col}: mu1/mu0 = {}, nu1 = {}", m.mu_ratio, m.nu1),
+                points: grid.iter().copied().zip(c.iter().copied()).collect(),
+                dashed: false,
+            });
+            markers.push(Markers {
+                label: format!("paper {col}"),
+                points: table
+                    .rows
+                    .iter()
+                    .filter_map(|r| Some((r.a_over_h?, r.values.get(col)?.parse().ok()?)))
+                    .collect(),
+            });
+            header.push(col.clone());
+            columns.push(c);
+        }
+        write_columns(&out.join("table3.csv"), &header, &columns)?;
+        Chart {
+            title: "Table 3: initial tangential compliance C_x mu1 a",
+            x_label: "a/H",
+            y_label: "C_x mu1 a",
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+            curves,
+            markers,
+        }
+        .write_svg(&out.join("table3.svg"))?;
+        println!(
+            "wrote {} and {}",
+            out.join("table3.csv").display(),
+            out.join("table3.svg").display()
+        );
+        Ok(all_accounted_for(&t.entries))
+    })();
+    println!("time: {:.2} s", start.elapsed().as_secs_f64());
+    match result {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => {
+            eprintln!("table3: unexplained mismatches with the paper (see above)");
+            ExitCode::from(1)
+        }
+        Err(e) => {
+            eprintln!("table3: {e}");
+            ExitCode::from(2)
+        }
+    }
 }

@@ -39,6 +39,38 @@ fn coefficients_json_has_the_public_keys_and_matches_the_library() {
         assert!((got - x).abs() <= 1e-14 * x.abs(), "{k}: {got} vs {x}");
     }
     assert!(n["error_estimate"].as_f64().unwrap() < 1e-8);
+    assert!(
+        v.get("tangential").is_none(),
+        "nothing tangential unless asked for"
+    );
+}
+
+#[test]
+fn tangential_flag_adds_the_compliance() {
+    let (code, out, err) = run(&[
+        "coefficients",
+        "--mu-ratio",
+        "0.5",
+        "--nu1",
+        "0.25",
+        "--nu0",
+        "0.35",
+        "--a-over-h",
+        "2.5",
+        "--tangential",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "stderr: {err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON object");
+    let m = coated_contact::Materials::new(0.5, 0.25, 0.35).unwrap();
+    let t = coated_contact::tangential::solve_tangential(&m, 2.5, &Default::default()).unwrap();
+    let got = v["tangential"]["compliance"].as_f64().unwrap();
+    assert!(
+        (got - t.compliance).abs() <= 1e-14 * t.compliance,
+        "{got} vs {}",
+        t.compliance
+    );
+    assert!(v["tangential"]["error_estimate"].as_f64().unwrap() < 1e-8);
 }
 
 #[test]

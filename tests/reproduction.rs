@@ -6,7 +6,8 @@
 use coated_contact::normal::{solve_normal, NormalOptions};
 use coated_contact::reference::paper;
 use coated_contact::report::Verdict;
-use coated_contact::reproduction::{normal_table, table_materials};
+use coated_contact::reproduction::{normal_table, table_materials, tangential_table};
+use coated_contact::tangential::TangentialOptions;
 
 #[test]
 fn tables_1_and_2_have_no_unexplained_mismatch() {
@@ -62,4 +63,33 @@ fn committed_table_csv_is_reproduced() {
             }
         }
     }
+}
+
+#[test]
+fn table3_has_no_unexplained_mismatch() {
+    let p = paper();
+    let t = tangential_table(&TangentialOptions::default()).unwrap();
+    let mut known = 0;
+    for e in &t.entries {
+        assert_ne!(
+            e.verdict,
+            Verdict::Mismatch,
+            "table3 {} {}: {}",
+            e.row,
+            e.column,
+            e.computed
+        );
+        if matches!(e.verdict, Verdict::KnownDiscrepancy(_)) {
+            known += 1;
+        }
+    }
+    let recorded = p
+        .known_discrepancies
+        .iter()
+        .filter(|d| d.table == "table3")
+        .count();
+    assert_eq!(
+        known, recorded,
+        "every recorded discrepancy must still be one"
+    );
 }

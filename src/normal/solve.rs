@@ -177,7 +177,7 @@ fn solve_level(lambda: f64, transform: Option<&CosineTransform>, n: usize) -> Re
 }
 
 /// the maximum of the pressure over $0 \le \rho < 1$.
-fn peak_pressure(dg: &ChebSeries, integral_g: f64) -> (f64, f64) {
+pub(crate) fn peak_pressure(dg: &ChebSeries, integral_g: f64) -> (f64, f64) {
     maximize(|r| pressure_from(dg, integral_g, r), 0.0, 1.0 - 1e-9, 33)
 }
 

@@ -1,0 +1,363 @@
+//! a Chebyshev-Galerkin solution of the normal-contact equation, independent of the Nystrom
+//! discretisation of [`super::solve_normal`] (it shares only the kernel transform $F$, the
+//! linear solve with its residual check and the pressure formula).
+//!
+//! # the method
+//! $G$ is even, so the equation is equivalently, on $[-1, 1]$,
+//! $$ G(s) + \frac{\lambda}{\pi}\int_{-1}^{1} F(\lambda(s-t))\,G(t)\,dt = f(s),
+//!    \qquad f = 1 \text{ or } s^2 . $$
+//! $G$ is expanded in even Chebyshev polynomials, $G(s) = \sum_{j=0}^{m-1} a_j T_{2j}(s)$, and
+//! the residual is made orthogonal to $T_{2i}$, $i < m$, in the Chebyshev-weighted inner
+//! product $\langle u, v\rangle = \int_{-1}^1 u v\,(1-s^2)^{-1/2}ds$ (chosen because the
+//! $T_{2i}$ are orthogonal in it, with $\langle T_0, T_0\rangle = \pi$ and
+//! $\langle T_{2i}, T_{2i}\rangle = \pi/2$, so the system is the identity plus a compact part
+//! and the right-hand sides are exact: $1 = T_0$, $s^2 = \tfrac12 T_0 + \tfrac12 T_2$):
+//! $$ a_i + \frac{\lambda}{\pi d_i}\sum_j K_{ij} a_j = f_i, \qquad
+//!    K_{ij} = \int_{-1}^{1}\frac{T_{2i}(s)}{\sqrt{1-s^2}}\int_{-1}^{1}F(\lambda(s-t))\,T_{2j}(t)
+//!    \,dt\,ds, $$
+//! $d_0 = \pi$, $d_i = \pi/2$. The double integrals are sums of low rank,
+//! $K \approx A^{\mathsf T}\Phi B$: Gauss-Chebyshev in $s$ ($N_s$ nodes, weights $\pi/N_s$) and
+//! Fejér's first rule in $t$ ($N_t$ Chebyshev nodes), both folded onto their positive halves
+//! by parity, $\Phi_{kl} = F(\lambda(s_k - t_l)) + F(\lambda(s_k + t_l))$. The integrands are
+//! analytic inside the Bernstein ellipse of parameter $\ln\rho = \operatorname{asinh}(2/\lambda)$
+//! (the strip $|\Im s| < 2/\lambda$ of $F(\lambda\,\cdot)$) times polynomials of degree
+//! $< 2m$, so $N_s = m + \lceil 20/\ln\rho\rceil + 16$ (Gauss: error $\sim\rho^{2m-2N_s}$) and
+//! $N_t = 2m + \lceil 40/\ln\rho\rceil + 16$ (Fejér: error $\sim\rho^{2m-N_t}$) put the
+//! quadrature error below $e^{-40}$; for large $\lambda$ that is about $10\lambda$ and
+//! $20\lambda$ points.
+//!
+//! then $C_1 = G_2(1)/G_1(1)$ with $G_k(1) = \sum_j a^{(k)}_j$, $G = C_1G_1 - G_2$ with
+//! coefficients $c_j$, $\int_0^1 G = \sum_j c_j/(1-4j^2)$, $C_2 = \pi/(4\int_0^1 G)$, and
+//! $C_3$ from the same pressure formula and maximiser as the Nystrom solver, applied to $G'$
+//! differentiated exactly from the expansion.
+//!
+//! # accuracy control
+//! $m$ starts at $\max(8, n_{\rm start}, \lceil 3\lambda\rceil)$ and is doubled until
+//! (i) $C_1, C_2, C_3$ of $m$ and $2m$ agree to the tolerance and (ii) the trailing
+//! coefficients of the $2m$ expansion, $\max_{j \ge 2m-3}|c_j| / \sum_j|c_j|$ (a bound on
+//! the truncation error of $G$ relative to $\max|G|$), are below it too. The estimate reported
+//! is the larger of the two, which in practice is the $m$/$2m$ change: a pessimistic bound for
+//! the returned $2m$ values, since the error falls geometrically in $m$.
+
+use std::f64::consts::PI;
+
+use faer::Mat;
+
+use crate::error::{Error, Result};
+use crate::fredholm::nystrom::solve_system;
+use crate::kernels::LayeredBody;
+use crate::materials::{check_non_negative, Materials};
+use crate::transform::{ChebSeries, CosineTransform};
+
+use super::solve::{normal_transform, peak_pressure, NormalOptions, NormalSolution};
+
+/// one resolution: `m` even Chebyshev polynomials.
+struct Level {
+    c1: f64,
+    c2: f64,
+    c3: f64,
+    peak: f64,
+    g: ChebSeries,
+    dg: ChebSeries,
+    integral_g: f64,
+    /// trailing coefficients of $G$ relative to $\sum|c_j|$.
+    tail: f64,
+}
+
+/// the next even number $\ge n$.
+fn even(n: usize) -> usize {
+    n + n % 2
+}
+
+/// the quadrature sizes $(N_s, N_t)$ on $[-1, 1]$ for `m` unknowns at $\lambda$ (see the
+/// module doc).
+fn quadrature_sizes(lambda: f64, m: usize) -> (usize, usize) {
+    let log_rho = (2.0 / lambda).asinh();
+    let ns = m + (20.0 / log_rho).ceil() as usize + 16;
+    let nt = 2 * m + (40.0 / log_rho).ceil() as usize + 16;
+    (even(ns), even(nt))
+}
+
+/// the positive half of Fejér's first rule with `n` (even) nodes on $[-1, 1]$: nodes
+/// $\cos\theta_l$, $\theta_l = (2l+1)\pi/(2n)$, $l < n/2$, and weights
+/// $\frac2n\big[1 - 2\sum_{j=1}^{n/2}\cos(2j\theta_l)/(4j^2-1)\big]$ (the rule integrates the
+/// interpolant at the Chebyshev points exactly; each weight stands for the pair $\pm t_l$).
+fn fejer_half(n: usize) -> (Vec<f64>, Vec<f64>) {
+    let half = n / 2;
+    let mut t = Vec::with_capacity(half);
+    let mut w = Vec::with_capacity(half);
+    for l in 0..half {
+        let theta = (2 * l + 1) as f64 * PI / (2 * n) as f64;
+        let s: f64 = (1..=half)
+            .map(|j| {
+                let jf = j as f64;
+                (2.0 * jf * theta).cos() / (4.0 * jf * jf - 1.0)
+            })
+            .sum();
+        t.push(theta.cos());
+        w.push(2.0 / n as f64 * (1.0 - 2.0 * s));
+    }
+    (t, w)
+}
+
+/// $\sum_k e_k T_k(x)$ on $[-1, 1]$ (Clenshaw).
+fn cheb_eval(e: &[f64], x: f64) -> f64 {
+    let (mut b1, mut b2) = (0.0, 0.0);
+    for &c in e.iter().skip(1).rev() {
+        let b0 = c + 2.0 * x * b1 - b2;
+        b2 = b1;
+        b1 = b0;
+    }
+    e.first().copied().unwrap_or(0.0) + x * b1 - b2
+}
+
+/// the coefficients of the derivative of $\sum_k e_k T_k$ on $[-1, 1]$.
+fn cheb_derivative(e: &[f64]) -> Vec<f64> {
+    let n = e.len().saturating_sub(1);
+    if n == 0 {
+        return vec![0.0];
+    }
+    let mut d = vec![0.0; n + 2];
+    // d_{k-1} = d_{k+1} + 2 k e_k, then d_0 halved
+    for k in (1..=n).rev() {
+        d[k - 1] = d[k + 1] + 2.0 * k as f64 * e[k];
+    }
+    d[0] *= 0.5;
+    d.truncate(n);
+    d
+}
+
+/// the Galerkin matrix $I + \frac{\lambda}{\pi}D^{-1}K$ for `m` unknowns.
+fn galerkin_matrix(lambda: f64, transform: Option<&CosineTransform>, m: usize) -> Mat<f64> {
+    let Some(tr) = transform else {
+        return Mat::<f64>::identity(m, m);
+    };
+    let (ns, nt) = quadrature_sizes(lambda, m);
+    // s: positive half of the ns-point Gauss-Chebyshev rule (weight pi/ns per node, doubled
+    // for the pair +-s_k: the inner integral is even in s)
+    let theta_s: Vec<f64> = (0..ns / 2)
+        .map(|k| (2 * k + 1) as f64 * PI / (2 * ns) as f64)
+        .collect();
+    let ws = 2.0 * PI / ns as f64;
+    let (t, wt) = fejer_half(nt);
+    let theta_t: Vec<f64> = (0..nt / 2)
+        .map(|l| (2 * l + 1) as f64 * PI / (2 * nt) as f64)
+        .collect();
+    let phi = Mat::<f64>::from_fn(ns / 2, nt / 2, |k, l| {
+        let s = theta_s[k].cos();
+        tr.value(lambda * (s - t[l])) + tr.value(lambda * (s + t[l]))
+    });
+    // T_{2j}(cos theta) = cos(2 j theta)
+    let b = Mat::<f64>::from_fn(nt / 2, m, |l, j| {
+        wt[l] * (2.0 * j as f64 * theta_t[l]).cos()
+    });
+    let a = Mat::<f64>::from_fn(ns / 2, m, |k, i| ws * (2.0 * i as f64 * theta_s[k]).cos());
+    let h = &phi * &b;
+    let k = a.transpose() * &h;
+    Mat::<f64>::from_fn(m, m, |i, j| {
+        let d = if i == 0 { PI } else { 0.5 * PI };
+        let delta = if i == j { 1.0 } else { 0.0 };
+        delta + lambda / (PI * d) * k[(i, j)]
+    })
+}
+
+fn solve_level(lambda: f64, transform: Option<&CosineTransform>, m: usize) -> Result<Level> {
+    let a = galerkin_matrix(lambda, transform, m);
+    // right-hand sides' coefficients: 1 = T_0, s^2 = (T_0 + T_2)/2
+    let rhs = Mat::<f64>::from_fn(m, 2, |i, c| match (c, i) {
+        (0, 0) => 1.0,
+        (1, 0) | (1, 1) => 0.5,
+        _ => 0.0,
+    });
+    let sol = solve_system("normal-contact Galerkin system", &a, &rhs)?;
+    let g1_at_1: f64 = (0..m).map(|j| sol[(j, 0)]).sum();
+    let g2_at_1: f64 = (0..m).map(|j| sol[(j, 1)]).sum();
+    let c1 = g2_at_1 / g1_at_1;
+    let c: Vec<f64> = (0..m).map(|j| c1 * sol[(j, 0)] - sol[(j, 1)]).collect();
+    // int_0^1 T_{2j} = 1/(1 - 4 j^2)
+    let integral_g: f64 = c
+        .iter()
+        .enumerate()
+        .map(|(j, &cj)| cj / (1.0 - 4.0 * (j * j) as f64))
+        .sum();
+    if !(c1.is_finite() && integral_g.is_finite() && integral_g > 0.0) {
+        return Err(Error::not_converged(
+            "normal-contact Galerkin solution",
+            format!("non-physical result: C1 = {c1}, integral of G = {integral_g}"),
+        ));
+    }
+    let scale: f64 = c.iter().map(|x| x.abs()).sum();
+    let tail = c[m.saturating_sub(3)..]
+        .iter()
+        .fold(0.0f64, |t, x| t.max(x.abs()))
+        / scale.max(f64::MIN_POSITIVE);
+    // full coefficient vector in T_k, k = 0..2m-2 (odd ones vanish), and its derivative
+    let mut e = vec![0.0; 2 * m - 1];
+    for (j, &cj) in c.iter().enumerate() {
+        e[2 * j] = cj;
+    }
+    let de = cheb_derivative(&e);
+    // G is a polynomial of degree 2m-2: sampled at as many Lobatto points it is reproduced
+    let degree = 2 * m - 2;
+    let xs = ChebSeries::lobatto_points(0.0, 1.0, degree);
+    let gv: Vec<f64> = xs.iter().map(|&x| cheb_eval(&e, x)).collect();
+    let dgv: Vec<f64> = xs.iter().map(|&x| cheb_eval(&de, x)).collect();
+    let g = ChebSeries::from_lobatto_values(0.0, 1.0, &gv);
+    let dg = ChebSeries::from_lobatto_values(0.0, 1.0, &dgv);
+    let (peak, c3) = peak_pressure(&dg, integral_g);
+    Ok(Level {
+        c1,
+        c2: PI / (4.0 * integral_g),
+        c3,
+        peak,
+        g,
+        dg,
+        integral_g,
+        tail,
+    })
+}
+
+/// solves the normal contact problem for `materials` at $\lambda = a/H$ by the
+/// Chebyshev-Galerkin method of the module doc, doubling the number $m$ of even Chebyshev
+/// polynomials (from $\max(8, n_{\rm start}, \lceil 3\lambda\rceil)$ up to `options.n_max`)
+/// until $C_1, C_2, C_3$ of $m$ and $2m$ agree to `options.tolerance` and the trailing
+/// coefficients are below it. `nodes` of the result is the final $m$.
+pub fn solve_normal_galerkin(
+    materials: &Materials,
+    a_over_h: f64,
+    options: &NormalOptions,
+) -> Result<NormalSolution> {
+    check_non_negative("a_over_h", a_over_h)?;
+    let body = LayeredBody::new(materials);
+    let transform = normal_transform(&body, a_over_h, options.beta_rule);
+    let t = transform.as_deref();
+    let mut m = 8usize
+        .max(options.n_start)
+        .max((3.0 * a_over_h).ceil() as usize);
+    let mut coarse = solve_level(a_over_h, t, m)?;
+    loop {
+        let fine_m = 2 * m;
+        if fine_m > options.n_max {
+            return Err(Error::not_converged(
+                "normal-contact Galerkin solution",
+                format!(
+                    "no agreement to {:.0e} up to {} Chebyshev terms (a/H = {a_over_h})",
+                    options.tolerance, options.n_max
+                ),
+            ));
+        }
+        let fine = solve_level(a_over_h, t, fine_m)?;
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(f64::MIN_POSITIVE);
+        let est = rel(coarse.c1, fine.c1)
+            .max(rel(coarse.c2, fine.c2))
+            .max(rel(coarse.c3, fine.c3))
+            .max(fine.tail);
+        if est <= options.tolerance {
+            return Ok(NormalSolution {
+                materials: *materials,
+                a_over_h,
+                c1: fine.c1,
+                c2: fine.c2,
+                c3: fine.c3,
+                peak_location: fine.peak,
+                error_estimate: est,
+                nodes: fine_m,
+                body,
+                g: fine.g,
+                dg: fine.dg,
+                integral_g: fine.integral_g,
+            });
+        }
+        coarse = fine;
+        m = fine_m;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fejer_rule_integrates_polynomials_and_analytic_functions() {
+        let (t, w) = fejer_half(20);
+        // even monomials: int_{-1}^1 t^{2k} = 2/(2k+1), exact for degree < 20
+        for k in 0..10 {
+            let q: f64 = t
+                .iter()
+                .zip(&w)
+                .map(|(&x, &v)| 2.0 * v * x.powi(2 * k as i32))
+                .sum();
+            let exact = 2.0 / (2 * k + 1) as f64;
+            assert!((q - exact).abs() < 1e-14, "t^{}: {q} vs {exact}", 2 * k);
+        }
+        let (t, w) = fejer_half(80);
+        let q: f64 = t
+            .iter()
+            .zip(&w)
+            .map(|(&x, &v)| 2.0 * v * (1.0 / (1.0 + x * x)))
+            .sum();
+        assert!((q - PI / 2.0).abs() < 1e-14, "{q}");
+    }
+
+    #[test]
+    fn chebyshev_helpers_match_trigonometric_forms() {
+        let e = [0.3, -1.2, 0.7, 0.25, -0.4];
+        let de = cheb_derivative(&e);
+        for &x in &[-0.9, -0.3, 0.1, 0.77] {
+            let th: f64 = f64::acos(x);
+            let v: f64 = e
+                .iter()
+                .enumerate()
+                .map(|(k, c)| c * (k as f64 * th).cos())
+                .sum();
+            // T_k'(cos th) = k sin(k th)/sin th
+            let dv: f64 = e
+                .iter()
+                .enumerate()
+                .map(|(k, c)| c * k as f64 * (k as f64 * th).sin() / th.sin())
+                .sum();
+            assert!((cheb_eval(&e, x) - v).abs() < 1e-14);
+            assert!((cheb_eval(&de, x) - dv).abs() < 1e-13);
+        }
+    }
+}
+
+#[cfg(test)]
+mod scratch {
+    use super::*;
+    use crate::normal::solve_normal;
+
+    #[test]
+    fn scratch_convergence() {
+        for (g, nu1, lam) in [
+            (10.0, 0.49, 20.0),
+            (0.0, 0.3, 20.0),
+            (10.0, 0.0, 20.0),
+            (0.0, 0.3, 5.0),
+        ] {
+            let mat = Materials::new(g, nu1, 0.3).unwrap();
+            let body = LayeredBody::new(&mat);
+            let t = normal_transform(&body, lam, Default::default());
+            let nys = solve_normal(
+                &mat,
+                lam,
+                &NormalOptions {
+                    tolerance: 1e-13,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+            println!("Gamma {g} nu1 {nu1} lam {lam}: nystrom n {} c1 {:.16} c2 {:.16} c3 {:.16} est {:.1e}", nys.nodes, nys.c1, nys.c2, nys.c3, nys.error_estimate);
+            for m in [60, 90, 120, 160, 240, 480] {
+                let l = solve_level(lam, t.as_deref(), m).unwrap();
+                println!(
+                    "  m {m}: dc1 {:.2e} dc2 {:.2e} dc3 {:.2e} tail {:.1e}",
+                    l.c1 / nys.c1 - 1.0,
+                    l.c2 / nys.c2 - 1.0,
+                    l.c3 / nys.c3 - 1.0,
+                    l.tail
+                );
+            }
+        }
+    }
+}

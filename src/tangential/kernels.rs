@@ -1,0 +1,82 @@
+//! the kernels $\mathcal C$, $\mathcal Q$, $\mathcal D$ of the tangential equations from the
+//! cosine transforms of $K_L$ and $K_T$ (each tabulated once per case).
+
+use crate::kernels::LayeredBody;
+use crate::quadrature::gauss_legendre;
+use crate::transform::{BetaRule, CosineTransform};
+
+/// a pair of kernel values, for $K_L$ and for $K_T$.
+pub type Pair = (f64, f64);
+
+/// the transforms $F_{K_L}$, $F_{K_T}$ on $[0, 2\lambda]$ and the kernels built from them.
+#[derive(Debug, Clone)]
+pub struct TangentialKernels {
+    fl: CosineTransform,
+    ft: CosineTransform,
+    gauss: (Vec<f64>, Vec<f64>),
+}
+
+/// below this $\min(p, q)$ the kernels use forms without division by a small argument.
+const SMALL: f64 = 0.25;
+
+impl TangentialKernels {
+    /// tabulates the two transforms for $|x| \le 2\lambda$.
+    pub fn new(body: &LayeredBody, lambda: f64, rule: BetaRule) -> Self {
+        let b = *body;
+        TangentialKernels {
+            fl: CosineTransform::with_rule(
+                move |x| b.tangential_longitudinal(x),
+                2.0 * lambda,
+                rule,
+            ),
+            ft: CosineTransform::with_rule(move |x| b.tangential_transverse(x), 2.0 * lambda, rule),
+            gauss: gauss_legendre(10),
+        }
+    }
+
+    fn both(&self, f: impl Fn(&CosineTransform) -> f64) -> Pair {
+        (f(&self.fl), f(&self.ft))
+    }
+
+    /// $\mathcal C(p, q) = \int_0^\infty K\cos\beta p\cos\beta q\,d\beta$.
+    pub fn c(&self, p: f64, q: f64) -> Pair {
+        self.both(|t| 0.5 * (t.value(p + q) + t.value(p - q)))
+    }
+
+    /// $\mathcal Q(p, q) = \int_0^\infty K\cos\beta p\,\mathrm{qf}(\beta q)\,d\beta$.
+    pub fn q(&self, p: f64, q: f64) -> Pair {
+        self.both(|t| {
+            let c = 0.5 * (t.value(p + q) + t.value(p - q));
+            if q.abs() < SMALL {
+                // [F1(p+q) - F1(p-q)]/(2q) = (1/2) int_{-1}^{1} F(p + q s) ds
+                let (s, w) = &self.gauss;
+                let m: f64 = s.iter().zip(w).map(|(s, w)| w * t.value(p + q * s)).sum();
+                0.5 * m - c
+            } else {
+                (t.first_integral(p + q) - t.first_integral(p - q)) / (2.0 * q) - c
+            }
+        })
+    }
+
+    /// $\mathcal D(p, q) = \int_0^\infty K\,\mathrm{qf}(\beta p)\,\mathrm{qf}(\beta q)\,d\beta$ (symmetric).
+    pub fn d(&self, p: f64, q: f64) -> Pair {
+        let (p, q) = if q <= p { (p, q) } else { (q, p) };
+        self.both(|t| {
+            let c = 0.5 * (t.value(p + q) + t.value(p - q));
+            if q < SMALL {
+                // G(p+q) - G(p-q) = -int_{p-q}^{p+q} y F(y) dy, so the quotient is
+                // -(1/2) int_{-1}^{1} (1 + q s / p) F(p + q s) ds
+                let (s, w) = &self.gauss;
+                let m: f64 = s
+                    .iter()
+                    .zip(w)
+                    .map(|(s, w)| w * (1.0 + q * s / p) * t.value(p + q * s))
+                    .sum();
+                c - 0.5 * m
+            } else {
+                let g = |x: f64| t.second_integral(x) - x * t.first_integral(x);
+                (g(p + q) - g(p - q)) / (2.0 * p * q) + c
+            }
+        })
+    }
+}

@@ -1,0 +1,207 @@
+//! the coupled Nystrom solution of the tangential no-slip equations, with the Volterra term
+//! integrated exactly through the Legendre interpolant of $X$.
+
+use std::f64::consts::PI;
+
+use faer::Mat;
+
+use super::kernels::TangentialKernels;
+use crate::error::{Error, Result};
+use crate::fredholm::nystrom::{half_range_rule, solve_system};
+use crate::kernels::LayeredBody;
+use crate::materials::{check_non_negative, Materials};
+use crate::transform::BetaRule;
+
+/// accuracy controls of [`solve_tangential`].
+#[derive(Debug, Clone, Copy)]
+pub struct TangentialOptions {
+    /// target relative accuracy of the compliance.
+    pub tolerance: f64,
+    /// first number of half-range nodes; doubled until converged.
+    pub n_start: usize,
+    /// largest number of nodes tried.
+    pub n_max: usize,
+    /// the $\beta$ quadrature of the kernel transforms.
+    pub beta_rule: BetaRule,
+}
+
+impl Default for TangentialOptions {
+    fn default() -> Self {
+        TangentialOptions {
+            tolerance: 1e-10,
+            n_start: 8,
+            n_max: 1024,
+            beta_rule: BetaRule::default(),
+        }
+    }
+}
+
+/// a converged no-slip tangential solution.
+#[derive(Debug, Clone)]
+pub struct TangentialSolution {
+    /// the materials.
+    pub materials: Materials,
+    /// $\lambda = a/H$.
+    pub a_over_h: f64,
+    /// the paper's Table 3 quantity $C_x\mu_1 a = 2\Delta\mu_1 a/P_x$.
+    pub compliance: f64,
+    /// relative change of the compliance between the last two resolutions.
+    pub error_estimate: f64,
+    /// half-range nodes of the returned solution.
+    pub nodes: usize,
+    /// nodes $\sigma_i$.
+    pub sigma: Vec<f64>,
+    /// $X(\sigma_i)$.
+    pub x: Vec<f64>,
+    /// $Y(\sigma_i)$.
+    pub y: Vec<f64>,
+}
+
+/// $P_0 .. P_{m-1}$ at `x`.
+fn legendre_all(m: usize, x: f64) -> Vec<f64> {
+    let mut p = vec![0.0; m.max(2)];
+    p[0] = 1.0;
+    p[1] = x;
+    for k in 2..m {
+        let kf = k as f64;
+        p[k] = ((2.0 * kf - 1.0) * x * p[k - 1] - (kf - 1.0) * p[k - 2]) / kf;
+    }
+    p.truncate(m);
+    p
+}
+
+/// the matrix $V$ with $(VX)_i = \sigma_i^{-1}\int_0^{\sigma_i} X$ for the even interpolant of
+/// $X$ through the half-range nodes: $X = \sum_{k\ {\rm even}} c_k P_k$,
+/// $c_k = (2k+1)\sum_j w_j P_k(\sigma_j) X_j$, $\int_0^\sigma P_0 = \sigma$,
+/// $\int_0^\sigma P_k = (P_{k+1}(\sigma) - P_{k-1}(\sigma))/(2k+1)$ for even $k \ge 2$.
+fn volterra_matrix(s: &[f64], w: &[f64]) -> Mat<f64> {
+    let n = s.len();
+    let m = 2 * n; // P_0 .. P_{2n-1}; even ones up to 2n - 2
+    let at_nodes: Vec<Vec<f64>> = s.iter().map(|&x| legendre_all(m + 1, x)).collect();
+    Mat::<f64>::from_fn(n, n, |i, j| {
+        let pi = &at_nodes[i];
+        let pj = &at_nodes[j];
+        let mut v = 0.0;
+        for k in (0..m).step_by(2) {
+            let integral = if k == 0 {
+                s[i]
+            } else {
+                (pi[k + 1] - pi[k - 1]) / (2 * k + 1) as f64
+            };
+            v += integral * (2 * k + 1) as f64 * w[j] * pj[k];
+        }
+        v / s[i]
+    })
+}
+
+struct Level {
+    compliance: f64,
+    sigma: Vec<f64>,
+    x: Vec<f64>,
+    y: Vec<f64>,
+}
+
+fn solve_level(
+    nu: f64,
+    lambda: f64,
+    kernels: Option<&TangentialKernels>,
+    n: usize,
+) -> Result<Level> {
+    let (s, w) = half_range_rule(n);
+    let eps_c = 2.0 * (1.0 - nu) / (2.0 - nu);
+    let f = 2.0 * lambda / PI;
+    let v = volterra_matrix(&s, &w);
+    let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, i)] = 2.0 - nu;
+        a[(n + i, n + i)] = 4.0 * (1.0 - nu) / (2.0 - nu);
+        a[(n + i, i)] = -nu;
+        for j in 0..n {
+            a[(n + i, j)] += nu * v[(i, j)];
+        }
+    }
+    if let Some(k) = kernels {
+        for i in 0..n {
+            let p = lambda * s[i];
+            for j in 0..n {
+                let q = lambda * s[j];
+                let (cl, ct) = k.c(p, q);
+                let (ql, qt) = k.q(p, q);
+                let (bl, bt) = k.q(q, p);
+                let (dl, dt) = k.d(p, q);
+                let ca = (1.0 - nu) * cl + ct;
+                let q_lt = ql - qt;
+                let q_b = (1.0 - nu) * bl - bt;
+                let d_lt = dl + dt;
+                a[(i, j)] += f * w[j] * ca;
+                a[(i, n + j)] -= f * w[j] * eps_c * q_lt;
+                a[(n + i, j)] -= f * w[j] * q_b;
+                a[(n + i, n + j)] += f * w[j] * eps_c * d_lt;
+            }
+        }
+    }
+    let rhs = Mat::<f64>::from_fn(2 * n, 1, |i, _| if i < n { 1.0 } else { 0.0 });
+    let sol = solve_system("tangential Nystrom system", &a, &rhs)?;
+    let x: Vec<f64> = (0..n).map(|i| sol[(i, 0)]).collect();
+    let y: Vec<f64> = (0..n).map(|i| sol[(n + i, 0)]).collect();
+    let integral_x: f64 = (0..n).map(|i| w[i] * x[i]).sum();
+    if !(integral_x.is_finite() && integral_x > 0.0) {
+        return Err(Error::not_converged(
+            "tangential solution",
+            format!("non-physical result: integral of X = {integral_x}"),
+        ));
+    }
+    Ok(Level {
+        compliance: 1.0 / (4.0 * integral_x),
+        sigma: s,
+        x,
+        y,
+    })
+}
+
+/// solves the no-slip tangential problem at $\lambda = a/H$, doubling the resolution until the
+/// compliance of two successive resolutions agrees to `options.tolerance`.
+pub fn solve_tangential(
+    materials: &Materials,
+    a_over_h: f64,
+    options: &TangentialOptions,
+) -> Result<TangentialSolution> {
+    check_non_negative("a_over_h", a_over_h)?;
+    let body = LayeredBody::new(materials);
+    let kernels = if a_over_h == 0.0 || materials.is_homogeneous() {
+        None
+    } else {
+        Some(TangentialKernels::new(&body, a_over_h, options.beta_rule))
+    };
+    let nu = materials.nu1;
+    let mut n = options.n_start.max((3.0 * a_over_h).ceil() as usize).max(2);
+    let mut coarse = solve_level(nu, a_over_h, kernels.as_ref(), n)?;
+    loop {
+        let fine_n = 2 * n;
+        if fine_n > options.n_max {
+            return Err(Error::not_converged(
+                "tangential solution",
+                format!(
+                    "no agreement to {:.0e} up to {} nodes (a/H = {a_over_h})",
+                    options.tolerance, options.n_max
+                ),
+            ));
+        }
+        let fine = solve_level(nu, a_over_h, kernels.as_ref(), fine_n)?;
+        let est = (coarse.compliance - fine.compliance).abs() / fine.compliance;
+        if est <= options.tolerance {
+            return Ok(TangentialSolution {
+                materials: *materials,
+                a_over_h,
+                compliance: fine.compliance,
+                error_estimate: est,
+                nodes: fine_n,
+                sigma: fine.sigma,
+                x: fine.x,
+                y: fine.y,
+            });
+        }
+        coarse = fine;
+        n = fine_n;
+    }
+}
