@@ -78,3 +78,122 @@ fn galerkin_agrees_with_nystrom_off_the_paper() {
     }
     compare(&cases, 1e-9);
 }
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn galerkin_is_hertz_at_zero_a_over_h_and_for_a_homogeneous_pair() {
+    let (c1, c2, c3) = hertz::coefficients();
+    let mut cases: Vec<(Materials, f64)> = [
+        Materials::rigid_substrate(0.3).unwrap(),
+        Materials::new(2.0, 0.3, 0.28).unwrap(),
+        Materials::new(1e3, 0.49, 0.0).unwrap(),
+    ]
+    .iter()
+    .map(|&m| (m, 0.0))
+    .collect();
+    for nu in [0.0, 0.28, 0.45] {
+        for lam in [0.2, 1.0, 5.0, 20.0] {
+            cases.push((Materials::homogeneous(nu).unwrap(), lam));
+        }
+    }
+    let (mut worst_abs, mut worst_rel, mut worst_p) = (0.0f64, 0.0f64, 0.0f64);
+    for (m, lam) in cases {
+        let s = solve_normal_galerkin(&m, lam, &NormalOptions::default()).unwrap();
+        let da = [(s.c1, c1), (s.c2, c2), (s.c3, c3)]
+            .iter()
+            .fold(0.0f64, |d, (x, y)| d.max((x - y).abs()));
+        let dr = rel(s.c1, c1).max(rel(s.c2, c2)).max(rel(s.c3, c3));
+        let dp = (0..=20)
+            .map(|k| {
+                let r = k as f64 / 21.0;
+                (s.pressure(r) - hertz::pressure(r)).abs()
+            })
+            .fold(0.0f64, f64::max);
+        println!(
+            "{m:?} a/H {lam}: m {}, max abs {da:.2e}, max rel {dr:.2e}, pressure {dp:.2e}",
+            s.nodes
+        );
+        assert!(
+            dr < 1e-12 && dp < 1e-12,
+            "{m:?} a/H {lam}: max abs {da:.2e}, max rel {dr:.2e}, pressure max abs {dp:.2e}"
+        );
+        worst_abs = worst_abs.max(da);
+        worst_rel = worst_rel.max(dr);
+        worst_p = worst_p.max(dp);
+    }
+    println!("Hertz: max abs {worst_abs:.2e}, max rel {worst_rel:.2e}, pressure {worst_p:.2e}");
+}
+
+#[test]
+fn galerkin_error_estimate_brackets_the_true_error_of_a_coarse_solve() {
+    let coarse = NormalOptions {
+        tolerance: 1e-5,
+        ..NormalOptions::default()
+    };
+    let fine = NormalOptions {
+        tolerance: 1e-12,
+        ..NormalOptions::default()
+    };
+    let mut failures = Vec::new();
+    for (m, lam) in [
+        (Materials::rigid_substrate(0.3).unwrap(), 1.0),
+        (Materials::rigid_substrate(0.3).unwrap(), 5.0),
+        (Materials::rigid_substrate(0.49).unwrap(), 7.0),
+        (Materials::new(2.0, 0.3, 0.28).unwrap(), 0.8),
+        (Materials::new(2.0, 0.3, 0.28).unwrap(), 20.0),
+        (Materials::new(0.33, 0.33, 0.28).unwrap(), 0.2),
+        (Materials::new(10.0, 0.25, 0.3).unwrap(), 3.0),
+        (Materials::new(100.0, 0.0, 0.3).unwrap(), 0.5),
+    ] {
+        let c = solve_normal_galerkin(&m, lam, &coarse).unwrap();
+        let f = solve_normal(&m, lam, &fine).unwrap();
+        let (abs_err, true_err) = diff(&c, &f);
+        let est = c.error_estimate;
+        let ratio = est / true_err;
+        println!(
+            "{m:?} a/H {lam}: m {}, estimate {est:.2e}, true error {true_err:.2e} (abs \
+             {abs_err:.2e}), ratio {ratio:.1e}",
+            c.nodes
+        );
+        let bracketed = true_err <= est && est <= 1e4 * true_err;
+        if !(est <= 1e-5 && (bracketed || true_err < 1e-13)) {
+            failures.push(format!(
+                "{m:?} a/H {lam}: estimate {est:.2e}, true error {true_err:.2e} (max abs \
+                 {abs_err:.2e})"
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn timing_of_one_solve_against_nystrom() {
+    // printed only (run with --nocapture); nothing is asserted about time
+    let opts = NormalOptions::default();
+    for m in [
+        Materials::rigid_substrate(0.3).unwrap(),
+        Materials::new(2.0, 0.3, 0.28).unwrap(),
+    ] {
+        for lam in [1.0, 5.0, 20.0] {
+            let t0 = Instant::now();
+            let g = solve_normal_galerkin(&m, lam, &opts).unwrap();
+            let tg = t0.elapsed();
+            let t0 = Instant::now();
+            let n = solve_normal(&m, lam, &opts).unwrap();
+            let tn = t0.elapsed();
+            println!(
+                "Gamma {} a/H {lam:>4}: Galerkin {:>8.2?} (m {}), Nystrom {:>8.2?} (n {}); \
+                 max rel diff {:.1e}",
+                m.mu_ratio,
+                tg,
+                g.nodes,
+                tn,
+                n.nodes,
+                diff(&g, &n).1
+            );
+        }
+    }
+}

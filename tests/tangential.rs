@@ -230,3 +230,95 @@ fn brute_force_nystrom_agrees_with_the_reduced_kernels() {
     );
     assert!(d < 1e-9, "rel diff {d:.2e}");
 }
+
+#[test]
+fn homogeneous_surface_shear_is_mindlins() {
+    let m = Materials::homogeneous(0.3).unwrap();
+    let s = solve_tangential(&m, 2.0, &TangentialOptions::default()).unwrap();
+    let rho: Vec<f64> = (0..19).map(|k| 0.05 * k as f64).collect();
+    for v in s.surface_shear(&rho) {
+        let exact = -0.5 / (1.0 - v.rho * v.rho).sqrt();
+        assert!(
+            (v.symmetric - exact).abs() < 1e-12 && v.asymmetric.abs() < 1e-12,
+            "{v:?}"
+        );
+    }
+}
+
+#[test]
+fn layered_surface_shear_carries_the_load() {
+    // the symmetric part integrates to the load: 2 int_0^1 (-q0) rho d rho = -1 (units P/(pi a^2))
+    for m in [
+        Materials::rigid_substrate(0.3).unwrap(),
+        Materials::new(2.0, 0.3, 0.28).unwrap(),
+    ] {
+        let s = solve_tangential(&m, 1.0, &TangentialOptions::default()).unwrap();
+        // rho = sin(phi) removes the edge singularity of q0
+        let (phi, w) =
+            coated_contact::quadrature::gauss_legendre_on(60, 0.0, std::f64::consts::FRAC_PI_2);
+        let rho: Vec<f64> = phi.iter().map(|p| p.sin()).collect();
+        let sh = s.surface_shear(&rho);
+        let load: f64 = sh
+            .iter()
+            .zip(&phi)
+            .zip(&w)
+            .map(|((v, p), w)| 2.0 * w * v.symmetric * p.sin() * p.cos())
+            .sum();
+        assert!((load + 1.0).abs() < 1e-9, "{m:?}: {load}");
+    }
+}
+
+#[test]
+fn homogeneous_interface_stresses_are_cerruti_over_mindlin() {
+    // Cerruti's point force Q in x at the surface: sigma_xz = -3Q x^2 z/(2 pi R^5),
+    // sigma_yz = -3Q x y z/(2 pi R^5), sigma_zz = -3Q x z^2/(2 pi R^5) (independent of nu),
+    // integrated over Mindlin's traction P/(2 pi a sqrt(a^2 - r^2)) with r = a sin(phi)
+    let m = Materials::homogeneous(0.3).unwrap();
+    let lam = 1.0;
+    let s = solve_tangential(&m, lam, &TangentialOptions::default()).unwrap();
+    let z = 1.0 / lam;
+    let (phi, wp) =
+        coated_contact::quadrature::gauss_legendre_on(60, 0.0, std::f64::consts::FRAC_PI_2);
+    let (th, wt) =
+        coated_contact::quadrature::gauss_legendre_on(120, 0.0, 2.0 * std::f64::consts::PI);
+    let field = |x0: f64, y0: f64| -> (f64, f64, f64) {
+        let (mut xz, mut yz, mut zz) = (0.0, 0.0, 0.0);
+        for (p, w1) in phi.iter().zip(&wp) {
+            for (t, w2) in th.iter().zip(&wt) {
+                let r = p.sin();
+                // traction density per unit P: 1/(2 pi sqrt(1 - r^2)); dA = r dr dtheta = r cos(phi) dphi dtheta
+                let q = r / (2.0 * std::f64::consts::PI) * w1 * w2;
+                let (dx, dy) = (x0 - r * t.cos(), y0 - r * t.sin());
+                let rr = (dx * dx + dy * dy + z * z).sqrt();
+                let c = -3.0 / (2.0 * std::f64::consts::PI * rr.powi(5));
+                xz += q * c * dx * dx * z;
+                yz += q * c * dx * dy * z;
+                zz += q * c * dx * z * z;
+            }
+        }
+        // in units of P/(pi a^2)
+        let u = std::f64::consts::PI;
+        (u * xz, u * yz, u * zz)
+    };
+    let mut worst = 0.0f64;
+    for &r in &[0.0, 0.4, 0.9, 1.6] {
+        let st = s.interface_stresses(&[r])[0];
+        let c45 = std::f64::consts::FRAC_1_SQRT_2;
+        let (xz0, _, zz0) = field(r, 0.0);
+        let (xz45, yz45, _) = field(r * c45, r * c45);
+        for (got, want) in [
+            (st.symmetric + st.asymmetric, xz0),
+            (st.symmetric, xz45),
+            (st.asymmetric, yz45),
+            (st.normal, zz0),
+        ] {
+            let d = (got - want).abs();
+            assert!(
+                d < 1e-8,
+                "r/a {r}: {got} vs Cerruti {want} (abs diff {d:.1e})"
+            );
+            worst = worst.max(d);
+        }
+    }
+    println!("max abs difference from Cerruti-over-Mindlin: {worst:.2e}");
+}

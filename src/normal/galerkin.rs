@@ -27,9 +27,16 @@
 //! $20\lambda$ points.
 //!
 //! then $C_1 = G_2(1)/G_1(1)$ with $G_k(1) = \sum_j a^{(k)}_j$, $G = C_1G_1 - G_2$ with
-//! coefficients $c_j$, $\int_0^1 G = \sum_j c_j/(1-4j^2)$, $C_2 = \pi/(4\int_0^1 G)$, and
-//! $C_3$ from the same pressure formula and maximiser as the Nystrom solver, applied to $G'$
-//! differentiated exactly from the expansion.
+//! coefficients $c_j$, $\int_0^1 G = \sum_j c_j/(1-4j^2)$ and $C_2 = \pi/(4\int_0^1 G)$.
+//! The returned $G$ and $G'$ (and so the pressure and $C_3$, by the same formula and maximiser
+//! as the Nystrom solver) are the iterated (Sloan) Galerkin solution
+//! $$ \tilde G(\sigma) = C_1 - \sigma^2 - \frac{\lambda}{\pi}\int_{-1}^{1}F(\lambda(\sigma-t))
+//!    \sum_j c_j T_{2j}(t)\,dt, \qquad
+//!    \tilde G'(\sigma) = -2\sigma - \frac{\lambda^2}{\pi}\int_{-1}^{1}F'(\lambda(\sigma-t))
+//!    \sum_j c_j T_{2j}(t)\,dt, $$
+//! by the $t$ rule above, sampled at the $2m-1$ Chebyshev-Lobatto points of $[0, 1]$:
+//! differentiating the expansion term by term amplifies the rounding of the $c_j$ like
+//! $(2m)^2$ ($10^{-9}$ in $C_3$ at $m = 480$, $\lambda = 20$), the integral does not.
 //!
 //! # accuracy control
 //! $m$ starts at $\max(8, n_{\rm start}, \lceil 3\lambda\rceil)$ and is doubled until
@@ -100,33 +107,6 @@ fn fejer_half(n: usize) -> (Vec<f64>, Vec<f64>) {
     (t, w)
 }
 
-/// $\sum_k e_k T_k(x)$ on $[-1, 1]$ (Clenshaw).
-fn cheb_eval(e: &[f64], x: f64) -> f64 {
-    let (mut b1, mut b2) = (0.0, 0.0);
-    for &c in e.iter().skip(1).rev() {
-        let b0 = c + 2.0 * x * b1 - b2;
-        b2 = b1;
-        b1 = b0;
-    }
-    e.first().copied().unwrap_or(0.0) + x * b1 - b2
-}
-
-/// the coefficients of the derivative of $\sum_k e_k T_k$ on $[-1, 1]$.
-fn cheb_derivative(e: &[f64]) -> Vec<f64> {
-    let n = e.len().saturating_sub(1);
-    if n == 0 {
-        return vec![0.0];
-    }
-    let mut d = vec![0.0; n + 2];
-    // d_{k-1} = d_{k+1} + 2 k e_k, then d_0 halved
-    for k in (1..=n).rev() {
-        d[k - 1] = d[k + 1] + 2.0 * k as f64 * e[k];
-    }
-    d[0] *= 0.5;
-    d.truncate(n);
-    d
-}
-
 /// the Galerkin matrix $I + \frac{\lambda}{\pi}D^{-1}K$ for `m` unknowns.
 fn galerkin_matrix(lambda: f64, transform: Option<&CosineTransform>, m: usize) -> Mat<f64> {
     let Some(tr) = transform else {
@@ -161,7 +141,23 @@ fn galerkin_matrix(lambda: f64, transform: Option<&CosineTransform>, m: usize) -
     })
 }
 
-fn solve_level(lambda: f64, transform: Option<&CosineTransform>, m: usize) -> Result<Level> {
+/// $\int_{-1}^1 F(\lambda(x-t))\,G(t)\,dt$ and its $x$-derivative by the $t$ rule of a level,
+/// for $G$ given at the rule's positive nodes (`wg[l]` $= v_l G(t_l)$).
+fn kernel_sums(lambda: f64, tr: &CosineTransform, t: &[f64], wg: &[f64], x: f64) -> (f64, f64) {
+    let (mut v, mut d) = (0.0, 0.0);
+    for (&tl, &w) in t.iter().zip(wg) {
+        v += w * (tr.value(lambda * (x - tl)) + tr.value(lambda * (x + tl)));
+        d += w * (tr.derivative(lambda * (x - tl)) + tr.derivative(lambda * (x + tl)));
+    }
+    (v, lambda * d)
+}
+
+/// the coefficients $a^{(1)}, a^{(2)}$ (columns) of $G_1, G_2$ for `m` unknowns.
+fn galerkin_coefficients(
+    lambda: f64,
+    transform: Option<&CosineTransform>,
+    m: usize,
+) -> Result<Mat<f64>> {
     let a = galerkin_matrix(lambda, transform, m);
     // right-hand sides' coefficients: 1 = T_0, s^2 = (T_0 + T_2)/2
     let rhs = Mat::<f64>::from_fn(m, 2, |i, c| match (c, i) {
@@ -169,7 +165,12 @@ fn solve_level(lambda: f64, transform: Option<&CosineTransform>, m: usize) -> Re
         (1, 0) | (1, 1) => 0.5,
         _ => 0.0,
     });
-    let sol = solve_system("normal-contact Galerkin system", &a, &rhs)?;
+    solve_system("normal-contact Galerkin system", &a, &rhs)
+}
+
+fn solve_level(lambda: f64, transform: Option<&CosineTransform>, m: usize) -> Result<Level> {
+    let sol = galerkin_coefficients(lambda, transform, m)?;
+    // T_{2j}(1) = 1
     let g1_at_1: f64 = (0..m).map(|j| sol[(j, 0)]).sum();
     let g2_at_1: f64 = (0..m).map(|j| sol[(j, 1)]).sum();
     let c1 = g2_at_1 / g1_at_1;
@@ -191,17 +192,42 @@ fn solve_level(lambda: f64, transform: Option<&CosineTransform>, m: usize) -> Re
         .iter()
         .fold(0.0f64, |t, x| t.max(x.abs()))
         / scale.max(f64::MIN_POSITIVE);
-    // full coefficient vector in T_k, k = 0..2m-2 (odd ones vanish), and its derivative
-    let mut e = vec![0.0; 2 * m - 1];
-    for (j, &cj) in c.iter().enumerate() {
-        e[2 * j] = cj;
-    }
-    let de = cheb_derivative(&e);
-    // G is a polynomial of degree 2m-2: sampled at as many Lobatto points it is reproduced
+    // G has degree 2m-2 and is resolved by it: sample as many Lobatto points on [0, 1]
     let degree = 2 * m - 2;
     let xs = ChebSeries::lobatto_points(0.0, 1.0, degree);
-    let gv: Vec<f64> = xs.iter().map(|&x| cheb_eval(&e, x)).collect();
-    let dgv: Vec<f64> = xs.iter().map(|&x| cheb_eval(&de, x)).collect();
+    // the iterated (Sloan) solution G = C1 - x^2 - (lambda/pi) int F G and its derivative,
+    // with int F G by the t rule of the matrix: differentiating the expansion term by term
+    // instead amplifies the rounding of the coefficients like m^2 (seen: 1e-9 in C3 at m = 480)
+    let (t, wg) = match transform {
+        Some(_) => {
+            let (_, nt) = quadrature_sizes(lambda, m);
+            let (t, wt) = fejer_half(nt);
+            let wg: Vec<f64> = (0..nt / 2)
+                .map(|l| {
+                    // T_{2j}(cos theta) = cos(2 j theta)
+                    let theta = (2 * l + 1) as f64 * PI / (2 * nt) as f64;
+                    let g: f64 = c
+                        .iter()
+                        .enumerate()
+                        .map(|(j, &cj)| cj * (2.0 * j as f64 * theta).cos())
+                        .sum();
+                    wt[l] * g
+                })
+                .collect();
+            (t, wg)
+        }
+        None => (Vec::new(), Vec::new()),
+    };
+    let (gv, dgv): (Vec<f64>, Vec<f64>) = xs
+        .iter()
+        .map(|&x| {
+            let (v, d) = match transform {
+                Some(tr) => kernel_sums(lambda, tr, &t, &wg, x),
+                None => (0.0, 0.0),
+            };
+            (c1 - x * x - lambda / PI * v, -2.0 * x - lambda / PI * d)
+        })
+        .unzip();
     let g = ChebSeries::from_lobatto_values(0.0, 1.0, &gv);
     let dg = ChebSeries::from_lobatto_values(0.0, 1.0, &dgv);
     let (peak, c3) = peak_pressure(&dg, integral_g);
@@ -277,6 +303,17 @@ pub fn solve_normal_galerkin(
 mod tests {
     use super::*;
 
+    /// $\sum_k e_k T_k(x)$ on $[-1, 1]$ (Clenshaw).
+    fn cheb_eval(e: &[f64], x: f64) -> f64 {
+        let (mut b1, mut b2) = (0.0, 0.0);
+        for &c in e.iter().skip(1).rev() {
+            let b0 = c + 2.0 * x * b1 - b2;
+            b2 = b1;
+            b1 = b0;
+        }
+        e.first().copied().unwrap_or(0.0) + x * b1 - b2
+    }
+
     #[test]
     fn fejer_rule_integrates_polynomials_and_analytic_functions() {
         let (t, w) = fejer_half(20);
@@ -300,9 +337,39 @@ mod tests {
     }
 
     #[test]
-    fn chebyshev_helpers_match_trigonometric_forms() {
+    fn iterated_solution_matches_the_expansion_and_vanishes_at_the_edge() {
+        // the Galerkin residual: the expansion and its Sloan iterate agree where both are
+        // converged, and G(1) = 0
+        for (m, lam, terms) in [
+            (Materials::rigid_substrate(0.3).unwrap(), 5.0, 60),
+            (Materials::new(10.0, 0.49, 0.3).unwrap(), 20.0, 120),
+        ] {
+            let body = LayeredBody::new(&m);
+            let t = normal_transform(&body, lam, Default::default());
+            let level = solve_level(lam, t.as_deref(), terms).unwrap();
+            let sol = galerkin_coefficients(lam, t.as_deref(), terms).unwrap();
+            let g1: f64 = (0..terms).map(|j| sol[(j, 0)]).sum();
+            let g2: f64 = (0..terms).map(|j| sol[(j, 1)]).sum();
+            let c1 = g2 / g1;
+            let mut e = vec![0.0; 2 * terms - 1];
+            for j in 0..terms {
+                e[2 * j] = c1 * sol[(j, 0)] - sol[(j, 1)];
+            }
+            let scale = level.g.eval(0.0).abs();
+            let worst = (0..=200)
+                .map(|k| {
+                    let x = k as f64 / 200.0;
+                    (level.g.eval(x) - cheb_eval(&e, x)).abs()
+                })
+                .fold(0.0f64, f64::max);
+            assert!(worst < 1e-12 * scale, "a/H {lam}: |G - G~| {worst:.1e}");
+            assert!(level.g.eval(1.0).abs() < 1e-12 * scale);
+        }
+    }
+
+    #[test]
+    fn clenshaw_matches_the_trigonometric_form() {
         let e = [0.3, -1.2, 0.7, 0.25, -0.4];
-        let de = cheb_derivative(&e);
         for &x in &[-0.9, -0.3, 0.1, 0.77] {
             let th: f64 = f64::acos(x);
             let v: f64 = e
@@ -310,54 +377,7 @@ mod tests {
                 .enumerate()
                 .map(|(k, c)| c * (k as f64 * th).cos())
                 .sum();
-            // T_k'(cos th) = k sin(k th)/sin th
-            let dv: f64 = e
-                .iter()
-                .enumerate()
-                .map(|(k, c)| c * k as f64 * (k as f64 * th).sin() / th.sin())
-                .sum();
             assert!((cheb_eval(&e, x) - v).abs() < 1e-14);
-            assert!((cheb_eval(&de, x) - dv).abs() < 1e-13);
-        }
-    }
-}
-
-#[cfg(test)]
-mod scratch {
-    use super::*;
-    use crate::normal::solve_normal;
-
-    #[test]
-    fn scratch_convergence() {
-        for (g, nu1, lam) in [
-            (10.0, 0.49, 20.0),
-            (0.0, 0.3, 20.0),
-            (10.0, 0.0, 20.0),
-            (0.0, 0.3, 5.0),
-        ] {
-            let mat = Materials::new(g, nu1, 0.3).unwrap();
-            let body = LayeredBody::new(&mat);
-            let t = normal_transform(&body, lam, Default::default());
-            let nys = solve_normal(
-                &mat,
-                lam,
-                &NormalOptions {
-                    tolerance: 1e-13,
-                    ..Default::default()
-                },
-            )
-            .unwrap();
-            println!("Gamma {g} nu1 {nu1} lam {lam}: nystrom n {} c1 {:.16} c2 {:.16} c3 {:.16} est {:.1e}", nys.nodes, nys.c1, nys.c2, nys.c3, nys.error_estimate);
-            for m in [60, 90, 120, 160, 240, 480] {
-                let l = solve_level(lam, t.as_deref(), m).unwrap();
-                println!(
-                    "  m {m}: dc1 {:.2e} dc2 {:.2e} dc3 {:.2e} tail {:.1e}",
-                    l.c1 / nys.c1 - 1.0,
-                    l.c2 / nys.c2 - 1.0,
-                    l.c3 / nys.c3 - 1.0,
-                    l.tail
-                );
-            }
         }
     }
 }

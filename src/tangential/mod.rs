@@ -28,7 +28,10 @@
 //! body or $\lambda = 0$: $X = 1/(2-\nu_1)$, $Y = 0$, Mindlin's $C_x\mu_1 a = (2-\nu_1)/4$.
 
 mod kernels;
+mod shape;
 mod solve;
+mod stresses;
 
 pub use kernels::TangentialKernels;
 pub use solve::{solve_tangential, TangentialOptions, TangentialSolution};
+pub use stresses::{SurfaceShear, TangentialInterfaceStress};

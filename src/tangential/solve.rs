@@ -6,6 +6,7 @@ use std::f64::consts::PI;
 use faer::Mat;
 
 use super::kernels::TangentialKernels;
+use super::shape::EvenLegendre;
 use crate::error::{Error, Result};
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
 use crate::kernels::LayeredBody;
@@ -55,6 +56,9 @@ pub struct TangentialSolution {
     pub x: Vec<f64>,
     /// $Y(\sigma_i)$.
     pub y: Vec<f64>,
+    pub(crate) x_shape: EvenLegendre,
+    pub(crate) y_shape: EvenLegendre,
+    pub(crate) h_shape: EvenLegendre,
 }
 
 /// $P_0 .. P_{m-1}$ at `x`.
@@ -190,7 +194,17 @@ pub fn solve_tangential(
         let fine = solve_level(nu, a_over_h, kernels.as_ref(), fine_n)?;
         let est = (coarse.compliance - fine.compliance).abs() / fine.compliance;
         if est <= options.tolerance {
+            let w = half_range_rule(fine_n).1;
+            let h: Vec<f64> = fine
+                .sigma
+                .iter()
+                .zip(&fine.y)
+                .map(|(s, y)| y / (s * s))
+                .collect();
             return Ok(TangentialSolution {
+                x_shape: EvenLegendre::through(&fine.sigma, &w, &fine.x),
+                y_shape: EvenLegendre::through(&fine.sigma, &w, &fine.y),
+                h_shape: EvenLegendre::through(&fine.sigma, &w, &h),
                 materials: *materials,
                 a_over_h,
                 compliance: fine.compliance,

@@ -1,0 +1,214 @@
+//! surface and interface stresses under tangential load without slip.
+//!
+//! # surface (paper (34a,b))
+//! over $P_x/(\pi a^2)$, with $\varepsilon = \nu_1/(2-\nu_1)$ and $h = Y/\sigma^2$:
+//! $$ \frac{q_0}{P_x/\pi a^2} = \frac{1}{2\int_0^1 X}\Big[\frac{X(1)+\varepsilon Y(1)}{\sqrt{1-\rho^2}}
+//!    - \int_\rho^1\frac{X' + \varepsilon(Y/\tau + Y')}{\sqrt{\tau^2-\rho^2}}d\tau\Big],\qquad
+//!    \frac{q_2}{P_x/\pi a^2} = \frac{\rho^2}{2\int_0^1 X}\Big[\frac{Y(1)}{\sqrt{1-\rho^2}}
+//!    - \int_\rho^1\frac{h'(\tau)}{\sqrt{\tau^2-\rho^2}}d\tau\Big], $$
+//! and the paper's components are $\tfrac12[\tau_{zr}^{(1)} - \tau_{z\theta}^{(1)}] = -q_0$
+//! (symmetric) and $\tfrac12[\tau_{zr}^{(1)} + \tau_{z\theta}^{(1)}] = -q_2$ (asymmetric).
+//!
+//! # interface $z = H$
+//! a surface shear stress mode $\hat S$ along $\hat\xi$ reaches the interface as
+//! $R_L\hat S$ (in-plane, $R_L = -s_{xz}$ of
+//! [`crate::kernels::LayeredBody::tangential_interface`]) and across $\hat\xi$ as $R_T \hat S$
+//! ([`crate::kernels::LayeredBody::transverse_interface`]), with $\sigma_{zz}(H) = i s_{zz}\,
+//! \hat\xi\cdot\hat S$. The projection algebra of the surface displacement gives, with
+//! $a_H = (R_L + R_T)/2$, $b_H = (R_L - R_T)/2$, $\hat X_c(\beta) = \int_0^1 X\cos\beta\lambda\tau$,
+//! $\hat Y_q(\beta) = \int_0^1 Y\,\mathrm{qf}(\beta\lambda\tau)$, $\hat q_0 = \hat X_c - \varepsilon\hat Y_q$:
+//! $$ s_0(\rho) = -\frac{\lambda^2}{2\int X}\int_0^\infty[a_H\hat q_0 - b_H\hat Y_q]\beta J_0(\beta\lambda\rho)d\beta,\quad
+//!    s_2(\rho) = -\frac{\lambda^2}{2\int X}\int_0^\infty[a_H\hat Y_q - b_H\hat q_0]\beta J_2(\beta\lambda\rho)d\beta, $$
+//! $$ \sigma_{zz}(\rho,\theta) = \cos\theta\,\frac{\lambda^2}{2\int X}\int_0^\infty s_{zz}[\hat q_0 - \hat Y_q]\beta J_1(\beta\lambda\rho)d\beta, $$
+//! the interface shear being $\tau_{zx} + i\tau_{zy} = s_0 + s_2e^{2i\theta}$ over $P_x/(\pi a^2)$.
+//! Checked by equilibrium ($\int\tau_{zx}\,dA = -P_x$) and, for a homogeneous body, against
+//! Cerruti's point-force field integrated over Mindlin's traction.
+
+use super::TangentialSolution;
+use crate::quadrature::{gauss_legendre_on, Rule};
+use crate::transform::{beta_rule, truncation_point};
+
+/// surface shear components at one radius, over $P_x/(\pi a^2)$.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceShear {
+    /// $\rho = r/a$.
+    pub rho: f64,
+    /// symmetric component $\tfrac12[\tau_{zr}^{(1)} - \tau_{z\theta}^{(1)}] = -q_0$.
+    pub symmetric: f64,
+    /// asymmetric component $\tfrac12[\tau_{zr}^{(1)} + \tau_{z\theta}^{(1)}] = -q_2$.
+    pub asymmetric: f64,
+}
+
+/// interface stresses under tangential load at one radius, over $P_x/(\pi a^2)$.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TangentialInterfaceStress {
+    /// $\rho = r/a$.
+    pub rho: f64,
+    /// symmetric shear $s_0$ (the $\theta$-independent part of $\tau_{zx}$).
+    pub symmetric: f64,
+    /// asymmetric shear $s_2$ (the $\cos 2\theta$ part of $\tau_{zx}$, $\sin 2\theta$ of $\tau_{zy}$).
+    pub asymmetric: f64,
+    /// $\sigma_{zz}/\cos\theta$.
+    pub normal: f64,
+}
+
+fn qf(x: f64) -> f64 {
+    if x.abs() < 1e-3 {
+        let x2 = x * x;
+        x2 / 3.0 - x2 * x2 / 30.0
+    } else {
+        x.sin() / x - x.cos()
+    }
+}
+
+struct Spectrum {
+    rule: Rule,
+    s0: Vec<f64>,
+    s2: Vec<f64>,
+    zz: Vec<f64>,
+}
+
+impl TangentialSolution {
+    fn integral_x(&self) -> f64 {
+        1.0 / (4.0 * self.compliance)
+    }
+
+    /// surface shear components at the radii `rho` (each in $[0, 1)$).
+    pub fn surface_shear(&self, rho: &[f64]) -> Vec<SurfaceShear> {
+        let eps = self.materials.nu1 / (2.0 - self.materials.nu1);
+        let ix = self.integral_x();
+        let (x1, _) = self.x_shape.eval(1.0);
+        let (y1, _) = self.y_shape.eval(1.0);
+        let n = self.nodes + 24;
+        rho.iter()
+            .map(|&r| {
+                if !(0.0..1.0).contains(&r) {
+                    return SurfaceShear {
+                        rho: r,
+                        symmetric: 0.0,
+                        asymmetric: 0.0,
+                    };
+                }
+                let root = (1.0 - r * r).sqrt();
+                let (u, w) = gauss_legendre_on(n, 0.0, root);
+                let (mut i0, mut i2) = (0.0, 0.0);
+                for (&u, &w) in u.iter().zip(&w) {
+                    let t = (r * r + u * u).sqrt();
+                    let (_, dx) = self.x_shape.eval(t);
+                    let (h, dh) = self.h_shape.eval(t);
+                    // Y = t^2 h, Y' = 2 t h + t^2 h', Y/t + Y' = 3 t h + t^2 h'
+                    let f0 = dx + eps * (3.0 * t * h + t * t * dh);
+                    i0 += w * f0 / t;
+                    i2 += w * dh / t;
+                }
+                let q0 = ((x1 + eps * y1) / root - i0) / (2.0 * ix);
+                let q2 = r * r * (y1 / root - i2) / (2.0 * ix);
+                SurfaceShear {
+                    rho: r,
+                    symmetric: -q0,
+                    asymmetric: -q2,
+                }
+            })
+            .collect()
+    }
+
+    fn spectrum(&self, rho_max: f64) -> Spectrum {
+        let lambda = self.a_over_h;
+        let body = crate::kernels::LayeredBody::new(&self.materials);
+        let eps = self.materials.nu1 / (2.0 - self.materials.nu1);
+        let size = move |b: f64| {
+            let (zz, xz) = body.tangential_interface(b);
+            b * (zz.abs() + xz.abs() + body.transverse_interface(b).abs())
+        };
+        let beta_max = truncation_point(&size).max(8.0);
+        let rule = beta_rule(&size, beta_max, lambda * rho_max.max(1.0));
+        let nt = (0.7 * beta_max * lambda).ceil() as usize + 24;
+        let (t, wt) = gauss_legendre_on(nt, 0.0, 1.0);
+        let xt: Vec<f64> = t
+            .iter()
+            .zip(&wt)
+            .map(|(&t, &w)| w * self.x_shape.eval(t).0)
+            .collect();
+        let yt: Vec<f64> = t
+            .iter()
+            .zip(&wt)
+            .map(|(&t, &w)| w * t * t * self.h_shape.eval(t).0)
+            .collect();
+        let pref = lambda * lambda / (2.0 * self.integral_x());
+        let (mut s0, mut s2, mut zz) = (Vec::new(), Vec::new(), Vec::new());
+        for (&b, &w) in rule.nodes.iter().zip(&rule.weights) {
+            let (mut xc, mut yq) = (0.0, 0.0);
+            for k in 0..t.len() {
+                let arg = b * lambda * t[k];
+                xc += xt[k] * arg.cos();
+                yq += yt[k] * qf(arg);
+            }
+            let q0 = xc - eps * yq;
+            let (szz, sxz) = body.tangential_interface(b);
+            let (rl, rt) = (-sxz, body.transverse_interface(b));
+            let (ah, bh) = (0.5 * (rl + rt), 0.5 * (rl - rt));
+            s0.push(-pref * w * b * (ah * q0 - bh * yq));
+            s2.push(-pref * w * b * (ah * yq - bh * q0));
+            zz.push(pref * w * b * szz * (q0 - yq));
+        }
+        Spectrum { rule, s0, s2, zz }
+    }
+
+    /// interface stresses at the radii `rho`; zero when $\lambda = 0$.
+    pub fn interface_stresses(&self, rho: &[f64]) -> Vec<TangentialInterfaceStress> {
+        if self.a_over_h == 0.0 {
+            return rho
+                .iter()
+                .map(|&r| TangentialInterfaceStress {
+                    rho: r,
+                    symmetric: 0.0,
+                    asymmetric: 0.0,
+                    normal: 0.0,
+                })
+                .collect();
+        }
+        let rho_max = rho.iter().fold(1.0f64, |m, r| m.max(r.abs()));
+        let sp = self.spectrum(rho_max);
+        let lambda = self.a_over_h;
+        rho.iter()
+            .map(|&r| {
+                let (mut a, mut b, mut c) = (0.0, 0.0, 0.0);
+                for (k, &beta) in sp.rule.nodes.iter().enumerate() {
+                    let x = beta * lambda * r;
+                    a += sp.s0[k] * libm::j0(x);
+                    b += sp.s2[k] * libm::jn(2, x);
+                    c += sp.zz[k] * libm::j1(x);
+                }
+                TangentialInterfaceStress {
+                    rho: r,
+                    symmetric: a,
+                    asymmetric: b,
+                    normal: c,
+                }
+            })
+            .collect()
+    }
+
+    /// peaks of $|s_0|$, $|s_2|$ and $|\sigma_{zz}|$ at the interface over $0 \le \rho \le 1 + 4/\lambda$:
+    /// `[(rho, value); 3]`.
+    pub fn peak_interface_stresses(&self) -> [(f64, f64); 3] {
+        if self.a_over_h == 0.0 {
+            return [(0.0, 0.0); 3];
+        }
+        let rho_max = 1.0 + 4.0 / self.a_over_h;
+        let grid: Vec<f64> = (0..=240).map(|k| rho_max * k as f64 / 240.0).collect();
+        let st = self.interface_stresses(&grid);
+        let mut out = [(0.0, 0.0); 3];
+        for s in &st {
+            for (k, v) in [s.symmetric.abs(), s.asymmetric.abs(), s.normal.abs()]
+                .iter()
+                .enumerate()
+            {
+                if *v > out[k].1 {
+                    out[k] = (s.rho, *v);
+                }
+            }
+        }
+        out
+    }
+}
