@@ -263,16 +263,71 @@ pub fn figure2(out: &Path) -> Result<Vec<String>> {
             .collect(),
         dashed: true,
     });
-    Chart {
-        title: "Fig. 2: surface pressure, normal loading",
-        x_label: "r/a",
-        y_label: "pressure / (Pz / pi a^2)",
-        x_scale: Scale::Linear,
-        y_scale: Scale::Linear,
-        curves,
-        markers: vec![],
+    // the shear half: symmetric surface shear without slip over P_x/(pi a^2), up to r/a = 0.98
+    let rho_s: Vec<f64> = (0..=98).map(|k| k as f64 / 100.0).collect();
+    let topts = TangentialOptions::default();
+    let mut shear_curves = Vec::new();
+    let mut shear_cols: Vec<Vec<f64>> = Vec::new();
+    for (k, (label, m)) in figure_pairs().iter().enumerate() {
+        let mut centre = Vec::new();
+        for &lam in &FIG2_A_OVER_H {
+            let t = solve_tangential(m, lam, &topts)?;
+            let sh = t.surface_shear(&rho_s);
+            centre.push(-sh[0].symmetric);
+            shear_curves.push(Curve {
+                label: format!("{label}, a/H = {lam}"),
+                points: sh.iter().map(|v| (v.rho, -v.symmetric)).collect(),
+                dashed: k == 1,
+            });
+            shear_cols.push(sh.iter().map(|v| v.symmetric).collect());
+            shear_cols.push(sh.iter().map(|v| v.asymmetric).collect());
+        }
+        let c: Vec<String> = centre.iter().map(|c| format!("{c:.4}")).collect();
+        findings.push(format!(
+            "{label}: centre shear -(1/2)[tau_zr - tau_ztheta](0) over Px/(pi a^2) at a/H = {:?}: {}",
+            FIG2_A_OVER_H,
+            c.join(", ")
+        ));
     }
-    .write_svg(&out.join("fig2.svg"))?;
+    shear_curves.push(Curve {
+        label: "Mindlin".to_string(),
+        points: rho_s
+            .iter()
+            .map(|&r| (r, 0.5 / (1.0 - r * r).sqrt()))
+            .collect(),
+        dashed: true,
+    });
+    let panels = [
+        Chart {
+            title: "Fig. 2: surface pressure, normal loading",
+            x_label: "r/a",
+            y_label: "pressure / (Pz / pi a^2)",
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+            curves,
+            markers: vec![],
+        },
+        Chart {
+            title: "Fig. 2: surface shear without slip, -(1/2)[tau_zr - tau_ztheta]",
+            x_label: "r/a",
+            y_label: "shear / (Px / pi a^2)",
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+            curves: shear_curves,
+            markers: vec![],
+        },
+    ];
+    write_panels(&out.join("fig2.svg"), &panels, 800, 560)?;
+    let mut sh_header = vec!["rho".to_string()];
+    for (_, m) in figure_pairs().iter() {
+        for &lam in &FIG2_A_OVER_H {
+            sh_header.push(format!("symmetric_G{}_aH{lam}", m.mu_ratio));
+            sh_header.push(format!("asymmetric_G{}_aH{lam}", m.mu_ratio));
+        }
+    }
+    let mut cols = vec![rho_s.clone()];
+    cols.extend(shear_cols);
+    write_columns(&out.join("fig2_shear.csv"), &sh_header, &cols)?;
     write_columns(&out.join("fig2.csv"), &header, &columns)?;
     Ok(findings)
 }
@@ -541,4 +596,110 @@ pub fn run_tangential_table() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// Fig. 5: interface stresses under tangential load without slip at $a/H = 1$, both pairs,
+/// over $P_x/(\pi a^2)$: symmetric and asymmetric shear and $\sigma_{zz}/\cos\theta$.
+pub fn figure5(out: &Path) -> Result<Vec<String>> {
+    let opts = TangentialOptions::default();
+    let rho: Vec<f64> = (0..=150).map(|k| k as f64 / 50.0).collect();
+    let mut curves = Vec::new();
+    let mut columns: Vec<Vec<f64>> = vec![rho.clone()];
+    let mut header = vec!["rho".to_string()];
+    let mut findings = Vec::new();
+    for (k, (label, m)) in figure_pairs().iter().enumerate() {
+        let t = solve_tangential(m, 1.0, &opts)?;
+        let st = t.interface_stresses(&rho);
+        let peaks = t.peak_interface_stresses();
+        findings.push(format!(
+            "{label}, a/H = 1: peak |symmetric| {:.4} at r/a {:.2}, |asymmetric| {:.4} at {:.2}, |sigma_zz/cos| {:.4} at {:.2}",
+            peaks[0].1, peaks[0].0, peaks[1].1, peaks[1].0, peaks[2].1, peaks[2].0
+        ));
+        let parts: [(&str, Vec<f64>); 3] = [
+            ("symmetric", st.iter().map(|s| s.symmetric).collect()),
+            ("asymmetric", st.iter().map(|s| s.asymmetric).collect()),
+            ("sigma_zz_over_cos", st.iter().map(|s| s.normal).collect()),
+        ];
+        for (name, v) in parts {
+            curves.push(Curve {
+                label: format!("{name}, {label}"),
+                points: rho.iter().copied().zip(v.iter().copied()).collect(),
+                dashed: k == 1,
+            });
+            header.push(format!("{name}_G{}", m.mu_ratio));
+            columns.push(v);
+        }
+    }
+    Chart {
+        title: "Fig. 5: interface stresses, tangential loading without slip, a/H = 1",
+        x_label: "r/a",
+        y_label: "stress / (Px / pi a^2)",
+        x_scale: Scale::Linear,
+        y_scale: Scale::Linear,
+        curves,
+        markers: vec![],
+    }
+    .write_svg(&out.join("fig5.svg"))?;
+    write_columns(&out.join("fig5.csv"), &header, &columns)?;
+    Ok(findings)
+}
+
+/// Fig. 6: peak interface stresses under tangential load against $a/H$ over 0.2..5.
+pub fn figure6(out: &Path) -> Result<Vec<String>> {
+    let opts = TangentialOptions::default();
+    let grid = figure4_grid();
+    let mut curves = Vec::new();
+    let mut columns: Vec<Vec<f64>> = vec![grid.clone()];
+    let mut header = vec!["a_over_h".to_string()];
+    let mut findings = Vec::new();
+    let mut all = Vec::new();
+    for (k, (label, m)) in figure_pairs().iter().enumerate() {
+        let mut p = [Vec::new(), Vec::new(), Vec::new()];
+        for &lam in &grid {
+            let peaks = solve_tangential(m, lam, &opts)?.peak_interface_stresses();
+            for (c, pc) in p.iter_mut().enumerate() {
+                pc.push(peaks[c].1);
+            }
+        }
+        let inc = |v: &Vec<f64>| v.windows(2).all(|w| w[1] >= w[0]);
+        let larger = p[0].iter().zip(&p[1]).filter(|(a, b)| a > b).count();
+        let last = grid.len() - 1;
+        findings.push(format!(
+            "{label}: peak symmetric {:.4} -> {:.4}, asymmetric {:.4} -> {:.4} over a/H 0.2 -> 5 (both increasing: {}); symmetric > asymmetric at {larger} of {} a/H",
+            p[0][0], p[0][last], p[1][0], p[1][last], inc(&p[0]) && inc(&p[1]), grid.len()
+        ));
+        for (c, name) in ["peak symmetric", "peak asymmetric", "peak sigma_zz"]
+            .iter()
+            .enumerate()
+        {
+            curves.push(Curve {
+                label: format!("{name}, {label}"),
+                points: grid.iter().copied().zip(p[c].iter().copied()).collect(),
+                dashed: k == 1,
+            });
+            header.push(format!("{}_G{}", name.replace(' ', "_"), m.mu_ratio));
+            columns.push(p[c].clone());
+        }
+        all.push(p);
+    }
+    let i1 = grid
+        .iter()
+        .position(|&x| (x - 1.0).abs() < 1e-9)
+        .unwrap_or(0);
+    findings.push(format!(
+        "a/H = 1: stiff layer peaks (sym, asym, normal) = ({:.4}, {:.4}, {:.4}); rigid base = ({:.4}, {:.4}, {:.4})",
+        all[0][0][i1], all[0][1][i1], all[0][2][i1], all[1][0][i1], all[1][1][i1], all[1][2][i1]
+    ));
+    Chart {
+        title: "Fig. 6: peak interface stresses, tangential loading without slip",
+        x_label: "a/H",
+        y_label: "peak stress / (Px / pi a^2)",
+        x_scale: Scale::Linear,
+        y_scale: Scale::Linear,
+        curves,
+        markers: vec![],
+    }
+    .write_svg(&out.join("fig6.svg"))?;
+    write_columns(&out.join("fig6.csv"), &header, &columns)?;
+    Ok(findings)
 }

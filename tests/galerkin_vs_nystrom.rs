@@ -4,10 +4,12 @@
 
 use std::time::Instant;
 
+use coated_contact::kernels::LayeredBody;
 use coated_contact::limits::hertz;
 use coated_contact::normal::{solve_normal, solve_normal_galerkin, NormalOptions, NormalSolution};
 use coated_contact::reference::paper;
 use coated_contact::reproduction::table_materials;
+use coated_contact::transform::CosineTransform;
 use coated_contact::Materials;
 
 /// (max abs, max rel) difference of $C_1, C_2, C_3$.
@@ -178,6 +180,12 @@ fn timing_of_one_solve_against_nystrom() {
         Materials::new(2.0, 0.3, 0.28).unwrap(),
     ] {
         for lam in [1.0, 5.0, 20.0] {
+            // the kernel transform both solvers build first
+            let t0 = Instant::now();
+            let body = LayeredBody::new(&m);
+            let tr = CosineTransform::with_rule(|b| body.normal(b), 2.0 * lam, opts.beta_rule);
+            let tt = t0.elapsed();
+            std::hint::black_box(tr.value(0.0));
             let t0 = Instant::now();
             let g = solve_normal_galerkin(&m, lam, &opts).unwrap();
             let tg = t0.elapsed();
@@ -185,8 +193,8 @@ fn timing_of_one_solve_against_nystrom() {
             let n = solve_normal(&m, lam, &opts).unwrap();
             let tn = t0.elapsed();
             println!(
-                "Gamma {} a/H {lam:>4}: Galerkin {:>8.2?} (m {}), Nystrom {:>8.2?} (n {}); \
-                 max rel diff {:.1e}",
+                "Gamma {} a/H {lam:>4}: Galerkin {:>8.2?} (m {}), Nystrom {:>8.2?} (n {}), of \
+                 which the transform {tt:>8.2?}; max rel diff {:.1e}",
                 m.mu_ratio,
                 tg,
                 g.nodes,
