@@ -36,6 +36,7 @@ pub mod reference;
 pub mod report;
 pub mod reproduction;
 pub mod scene;
+pub mod slip;
 pub mod tangential;
 pub mod transform;
 

@@ -28,8 +28,8 @@
 //! body or $\lambda = 0$: $X = 1/(2-\nu_1)$, $Y = 0$, Mindlin's $C_x\mu_1 a = (2-\nu_1)/4$.
 
 mod kernels;
-mod shape;
-mod solve;
+pub(crate) mod shape;
+pub(crate) mod solve;
 mod stresses;
 
 pub use kernels::TangentialKernels;

@@ -78,7 +78,7 @@ fn legendre_all(m: usize, x: f64) -> Vec<f64> {
 /// $X$ through the half-range nodes: $X = \sum_{k\ {\rm even}} c_k P_k$,
 /// $c_k = (2k+1)\sum_j w_j P_k(\sigma_j) X_j$, $\int_0^\sigma P_0 = \sigma$,
 /// $\int_0^\sigma P_k = (P_{k+1}(\sigma) - P_{k-1}(\sigma))/(2k+1)$ for even $k \ge 2$.
-fn volterra_matrix(s: &[f64], w: &[f64]) -> Mat<f64> {
+pub(crate) fn volterra_matrix(s: &[f64], w: &[f64]) -> Mat<f64> {
     let n = s.len();
     let m = 2 * n; // P_0 .. P_{2n-1}; even ones up to 2n - 2
     let at_nodes: Vec<Vec<f64>> = s.iter().map(|&x| legendre_all(m + 1, x)).collect();

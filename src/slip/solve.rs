@@ -1,0 +1,426 @@
+//! the Nystrom solution of the micro-slip equations in the paper's variables ($X_1$, $\Psi_1$
+//! with $\Delta/a = 1$, $\Phi_0 = G$ of the normal solution; only ratios are reported).
+
+use std::f64::consts::PI;
+
+use faer::Mat;
+
+use crate::error::{Error, Result};
+use crate::fredholm::nystrom::{half_range_rule, solve_system};
+use crate::kernels::LayeredBody;
+use crate::materials::{check_non_negative, Materials};
+use crate::normal::{solve_normal, NormalOptions, NormalSolution};
+use crate::quadrature::gauss_legendre_on;
+use crate::tangential::solve::volterra_matrix;
+use crate::tangential::TangentialKernels;
+use crate::transform::BetaRule;
+
+/// which of the paper's two approximations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Approximation {
+    /// A: no slip exact in the stick circle ($X_1$, $\Psi_1$, $f$, $\delta$).
+    Stiff,
+    /// B: friction law exact in the annulus ($\Psi_1 = \delta = 0$).
+    Soft,
+}
+
+impl Approximation {
+    /// parses `stiff` / `soft` (also `A` / `B`).
+    pub fn parse(field: &str, text: &str) -> Result<Self> {
+        match text.trim().to_ascii_lowercase().as_str() {
+            "stiff" | "a" => Ok(Approximation::Stiff),
+            "soft" | "b" => Ok(Approximation::Soft),
+            _ => Err(Error::invalid(field, format!("'{text}'"), "soft or stiff")),
+        }
+    }
+
+    /// `stiff` or `soft`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Approximation::Stiff => "stiff",
+            Approximation::Soft => "soft",
+        }
+    }
+}
+
+/// accuracy controls of the slip solution.
+#[derive(Debug, Clone, Copy)]
+pub struct SlipOptions {
+    /// target relative accuracy of the outputs.
+    pub tolerance: f64,
+    /// first number of half-range nodes in the stick circle (doubled until converged; the
+    /// annulus rule doubles with it, starting at twice this).
+    pub n_start: usize,
+    /// largest number of stick-circle nodes.
+    pub n_max: usize,
+    /// the $\beta$ rule of the kernel transforms.
+    pub beta_rule: BetaRule,
+}
+
+impl Default for SlipOptions {
+    fn default() -> Self {
+        SlipOptions {
+            tolerance: 1e-9,
+            n_start: 12,
+            n_max: 512,
+            beta_rule: BetaRule::default(),
+        }
+    }
+}
+
+/// one micro-slip solution, in the paper's Table 4-6 normalisation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SlipSolution {
+    /// $c/a$.
+    pub stick_ratio: f64,
+    /// the approximation.
+    pub approximation: Approximation,
+    /// $P_x/(fP_z)$.
+    pub px_over_f_pz: f64,
+    /// $\Delta\mu_1 a/P_x$, $\Delta$ the displacement of one body.
+    pub delta_mu1_a_over_px: f64,
+    /// $\tfrac12[\tau_{zr}^{(1)} - \tau_{z\theta}^{(1)}]$ at $r = 0$ over $P_x/(\pi a^2)$.
+    pub center_symmetric_shear: f64,
+    /// $\delta/f$ (0 for the soft approximation).
+    pub delta_over_f: f64,
+    /// largest relative change of the outputs between the last two resolutions.
+    pub error_estimate: f64,
+    /// stick-circle nodes of the returned solution.
+    pub nodes: usize,
+}
+
+/// a material pair at one $a/H$: the normal solution and the tangential kernels, computed
+/// once and shared by every stick ratio.
+#[derive(Debug, Clone)]
+pub struct SlipProblem {
+    materials: Materials,
+    a_over_h: f64,
+    normal: NormalSolution,
+    kernels: Option<TangentialKernels>,
+    options: SlipOptions,
+}
+
+struct Raw {
+    px_over_f_pz: f64,
+    delta_mu1_a_over_px: f64,
+    center: f64,
+    delta_over_f: f64,
+}
+
+impl SlipProblem {
+    /// prepares the problem (solves the normal contact).
+    pub fn new(materials: &Materials, a_over_h: f64, options: &SlipOptions) -> Result<Self> {
+        check_non_negative("a_over_h", a_over_h)?;
+        let normal = solve_normal(
+            materials,
+            a_over_h,
+            &NormalOptions {
+                tolerance: options.tolerance.min(1e-10),
+                beta_rule: options.beta_rule,
+                ..NormalOptions::default()
+            },
+        )?;
+        let kernels = if a_over_h == 0.0 || materials.is_homogeneous() {
+            None
+        } else {
+            Some(TangentialKernels::new(
+                &LayeredBody::new(materials),
+                a_over_h,
+                options.beta_rule,
+            ))
+        };
+        Ok(SlipProblem {
+            materials: *materials,
+            a_over_h,
+            normal,
+            kernels,
+            options: *options,
+        })
+    }
+
+    /// the normal solution the slip problem is built on.
+    pub fn normal(&self) -> &NormalSolution {
+        &self.normal
+    }
+
+    /// solves for the stick ratio $\gamma = c/a \in (0, 1)$.
+    pub fn solve(&self, stick_ratio: f64, approximation: Approximation) -> Result<SlipSolution> {
+        if !(stick_ratio.is_finite() && stick_ratio > 0.0 && stick_ratio < 1.0) {
+            return Err(Error::invalid(
+                "stick_ratio",
+                stick_ratio,
+                "a number strictly between 0 and 1",
+            ));
+        }
+        let mut n = self
+            .options
+            .n_start
+            .max((3.0 * self.a_over_h * stick_ratio).ceil() as usize);
+        let mut coarse = self.level(stick_ratio, approximation, n, 2 * n)?;
+        loop {
+            let fine_n = 2 * n;
+            if fine_n > self.options.n_max {
+                return Err(Error::not_converged(
+                    "micro-slip solution",
+                    format!(
+                        "no agreement to {:.0e} up to {} nodes (c/a = {stick_ratio})",
+                        self.options.tolerance, self.options.n_max
+                    ),
+                ));
+            }
+            let fine = self.level(stick_ratio, approximation, fine_n, 2 * fine_n)?;
+            let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
+            let mut est = rel(coarse.px_over_f_pz, fine.px_over_f_pz)
+                .max(rel(coarse.delta_mu1_a_over_px, fine.delta_mu1_a_over_px))
+                .max(rel(coarse.center, fine.center));
+            if approximation == Approximation::Stiff {
+                // delta/f vanishes for a homogeneous pair: judge it against the scale 1
+                est = est.max((coarse.delta_over_f - fine.delta_over_f).abs());
+            }
+            if est <= self.options.tolerance {
+                return Ok(SlipSolution {
+                    stick_ratio,
+                    approximation,
+                    px_over_f_pz: fine.px_over_f_pz,
+                    delta_mu1_a_over_px: fine.delta_mu1_a_over_px,
+                    center_symmetric_shear: fine.center,
+                    delta_over_f: fine.delta_over_f,
+                    error_estimate: est,
+                    nodes: fine_n,
+                });
+            }
+            coarse = fine;
+            n = fine_n;
+        }
+    }
+
+    fn level(&self, gamma: f64, approx: Approximation, n: usize, m: usize) -> Result<Raw> {
+        let nu = self.materials.nu1;
+        let eps = nu / (2.0 - nu);
+        let c_nu = 2.0 * (1.0 - nu) / (2.0 - nu);
+        let lam = self.a_over_h;
+        let (hs, hw) = half_range_rule(n);
+        let s: Vec<f64> = hs.iter().map(|x| gamma * x).collect();
+        let w: Vec<f64> = hw.iter().map(|x| gamma * x).collect();
+        let (t, wt) = gauss_legendre_on(m, gamma, 1.0);
+        let phi = |x: f64| self.normal.copson(x);
+        let phi_t: Vec<f64> = t.iter().map(|&x| phi(x)).collect();
+        let phi_g = phi(gamma);
+        // rows: the stick nodes and gamma; columns: stick nodes then annulus nodes
+        let rows: Vec<f64> = s.iter().copied().chain(std::iter::once(gamma)).collect();
+        let cols: Vec<f64> = s.iter().copied().chain(t.iter().copied()).collect();
+        let (nr, nc) = (rows.len(), cols.len());
+        let mut kxx = Mat::<f64>::zeros(nr, nc);
+        let mut kxy = Mat::<f64>::zeros(nr, nc);
+        let mut kyx = Mat::<f64>::zeros(nr, nc);
+        let mut kyy = Mat::<f64>::zeros(nr, nc);
+        if let Some(k) = &self.kernels {
+            let two_pi = 2.0 / PI;
+            for i in 0..nr {
+                let p = lam * rows[i];
+                for j in 0..nc {
+                    let q = lam * cols[j];
+                    let (cl, ct) = k.c(p, q);
+                    let (ql, qt) = k.q(p, q);
+                    let (bl, bt) = k.q(q, p);
+                    let (dl, dt) = k.d(p, q);
+                    kxx[(i, j)] = two_pi * ((1.0 - nu) * cl + ct);
+                    kxy[(i, j)] = -two_pi * c_nu * (ql - qt);
+                    kyx[(i, j)] = -two_pi * ((1.0 - nu) * bl - bt);
+                    kyy[(i, j)] = two_pi * c_nu * (dl + dt);
+                }
+            }
+        }
+        // weighted blocks; annulus parts as coefficients of f and delta
+        let inner = |k: &Mat<f64>, i: usize, j: usize| lam * k[(i, j)] * w[j];
+        let outer = |k: &Mat<f64>, i: usize, shape: &dyn Fn(usize) -> f64| -> f64 {
+            (0..m).map(|l| lam * k[(i, n + l)] * wt[l] * shape(l)).sum()
+        };
+        let f_shape = |l: usize| -2.0 * phi_t[l];
+        let d_shape = |l: usize| t[l] * t[l] * phi_t[l];
+        let c0 = -4.0 * (2.0 / PI).sqrt();
+        let v = volterra_matrix(&hs, &hw);
+        let stiff = approx == Approximation::Stiff;
+        let size = if stiff { 2 * n + 2 } else { n + 1 };
+        let (fcol, dcol) = if stiff {
+            (2 * n, 2 * n + 1)
+        } else {
+            (n, usize::MAX)
+        };
+        let mut a = Mat::<f64>::zeros(size, size);
+        let mut rhs = Mat::<f64>::zeros(size, 1);
+        // the X equation, rows 0..n, and its Nystrom row at gamma
+        let x_row = |i: usize, into: &mut dyn FnMut(usize, f64)| {
+            for j in 0..n {
+                into(j, inner(&kxx, i, j));
+                if stiff {
+                    into(n + j, inner(&kxy, i, j));
+                }
+            }
+            into(fcol, outer(&kxx, i, &f_shape));
+            if stiff {
+                into(dcol, outer(&kxy, i, &d_shape));
+            }
+        };
+        for i in 0..n {
+            a[(i, i)] += 2.0 - nu;
+            x_row(i, &mut |j, v| a[(i, j)] += v);
+            rhs[(i, 0)] = c0;
+        }
+        // X1(gamma) = (c0 - row . z)/(2 - nu) = r_x . z + c_x
+        let mut r_x = vec![0.0; size];
+        x_row(n, &mut |j, v| r_x[j] -= v / (2.0 - nu));
+        let c_x = c0 / (2.0 - nu);
+        if stiff {
+            let y_row = |i: usize, into: &mut dyn FnMut(usize, f64)| {
+                for j in 0..n {
+                    into(j, inner(&kyx, i, j));
+                    into(n + j, inner(&kyy, i, j));
+                }
+                into(fcol, outer(&kyx, i, &f_shape));
+                into(dcol, outer(&kyy, i, &d_shape));
+            };
+            for i in 0..n {
+                let r = n + i;
+                a[(r, r)] += 4.0 * (1.0 - nu) / (2.0 - nu);
+                a[(r, i)] -= nu;
+                for j in 0..n {
+                    a[(r, j)] += nu * v[(i, j)];
+                }
+                y_row(i, &mut |j, v| a[(r, j)] += v);
+            }
+            // Psi1(gamma) = k [nu X1(gamma) - (nu/gamma) int_0^gamma X1 - row_Y(gamma) . z]
+            let kk = (2.0 - nu) / (4.0 * (1.0 - nu));
+            let mut r_p = vec![0.0; size];
+            for j in 0..size {
+                r_p[j] = kk * nu * r_x[j];
+            }
+            for j in 0..n {
+                r_p[j] -= kk * nu * w[j] / gamma;
+            }
+            y_row(n, &mut |j, v| r_p[j] -= kk * v);
+            let c_p = kk * nu * c_x;
+            // (42a) X1(gamma) + 2 f Phi0(gamma) = 0; (42b) Psi1(gamma) - delta gamma^2 Phi0(gamma) = 0
+            for j in 0..size {
+                a[(2 * n, j)] = r_x[j];
+                a[(2 * n + 1, j)] = r_p[j];
+            }
+            a[(2 * n, fcol)] += 2.0 * phi_g;
+            a[(2 * n + 1, dcol)] -= gamma * gamma * phi_g;
+            rhs[(2 * n, 0)] = -c_x;
+            rhs[(2 * n + 1, 0)] = -c_p;
+            let z = solve_system("micro-slip (stiff) system", &a, &rhs)?;
+            let psi_g: f64 = (0..size).map(|j| r_p[j] * z[(j, 0)]).sum::<f64>() + c_p;
+            let x1: Vec<f64> = (0..n).map(|i| z[(i, 0)]).collect();
+            let psi1: Vec<f64> = (0..n).map(|i| z[(n + i, 0)]).collect();
+            self.outputs(
+                gamma,
+                &hs,
+                &hw,
+                &x1,
+                &psi1,
+                psi_g,
+                z[(fcol, 0)],
+                z[(dcol, 0)],
+                &t,
+                &wt,
+                &phi_t,
+                phi_g,
+                eps,
+            )
+        } else {
+            for j in 0..size {
+                a[(n, j)] = r_x[j];
+            }
+            a[(n, fcol)] += 2.0 * phi_g;
+            rhs[(n, 0)] = -c_x;
+            let z = solve_system("micro-slip (soft) system", &a, &rhs)?;
+            let x1: Vec<f64> = (0..n).map(|i| z[(i, 0)]).collect();
+            let zero = vec![0.0; n];
+            self.outputs(
+                gamma,
+                &hs,
+                &hw,
+                &x1,
+                &zero,
+                0.0,
+                z[(fcol, 0)],
+                0.0,
+                &t,
+                &wt,
+                &phi_t,
+                phi_g,
+                eps,
+            )
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn outputs(
+        &self,
+        gamma: f64,
+        hs: &[f64],
+        hw: &[f64],
+        x1: &[f64],
+        psi1: &[f64],
+        psi_g: f64,
+        f: f64,
+        delta: f64,
+        t: &[f64],
+        wt: &[f64],
+        phi_t: &[f64],
+        phi_g: f64,
+        eps: f64,
+    ) -> Result<Raw> {
+        let w: Vec<f64> = hw.iter().map(|x| gamma * x).collect();
+        let int_x1: f64 = x1.iter().zip(&w).map(|(x, w)| x * w).sum();
+        let int_phi_annulus: f64 = phi_t.iter().zip(wt).map(|(p, w)| p * w).sum();
+        let px = -(2.0 * PI).sqrt() * (int_x1 - 2.0 * f * int_phi_annulus);
+        let pz = 4.0 * (PI / 2.0).sqrt() * self.normal.copson_integral();
+        // centre stress (39c) at rho = 0, integrated by parts:
+        // -(1/sqrt(2 pi)) [ int_0^g X1'/tau - 2f (int_g^1 Phi/tau^2 - Phi(g)/g)
+        //   + eps (2 int_0^g Psi1/tau^2 + Psi1(g)/g) + eps delta (2 int_g^1 Phi - g Phi(g)) ]
+        let x_shape = crate::tangential::shape::EvenLegendre::through(hs, hw, x1);
+        let i_x: f64 = hs
+            .iter()
+            .zip(&w)
+            .map(|(&u, &wi)| wi * (x_shape.eval(u).1 / gamma) / (gamma * u))
+            .sum();
+        let i_phi = -phi_g / gamma
+            + t.iter()
+                .zip(wt)
+                .zip(phi_t)
+                .map(|((t, w), p)| w * p / (t * t))
+                .sum::<f64>();
+        let i_psi = 2.0
+            * hs.iter()
+                .zip(&w)
+                .zip(psi1)
+                .map(|((&u, &wi), p)| wi * p / (gamma * u).powi(2))
+                .sum::<f64>()
+            + psi_g / gamma;
+        let i_phi3 = -gamma * phi_g + 2.0 * int_phi_annulus;
+        let tau0 =
+            -(i_x - 2.0 * f * i_phi + eps * i_psi + eps * delta * i_phi3) / (2.0 * PI).sqrt();
+        let out = Raw {
+            px_over_f_pz: px / (f * pz),
+            delta_mu1_a_over_px: 1.0 / px,
+            center: tau0 * PI / px,
+            delta_over_f: delta / f,
+        };
+        for v in [
+            out.px_over_f_pz,
+            out.delta_mu1_a_over_px,
+            out.center,
+            out.delta_over_f,
+        ] {
+            if !v.is_finite() {
+                return Err(Error::not_converged(
+                    "micro-slip solution",
+                    "a non-finite output",
+                ));
+            }
+        }
+        Ok(out)
+    }
+}
