@@ -11,6 +11,7 @@ use crate::normal::{solve_normal, NormalOptions, NormalSolution};
 use crate::plot::{write_csv, write_panels, Chart, Curve, Markers, Scale};
 use crate::reference::{paper, row_key, Table};
 use crate::report::{all_accounted_for, format_entries, judge, Entry};
+use crate::slip::{Approximation, SlipOptions, SlipProblem, SlipSolution};
 use crate::tangential::{solve_tangential, TangentialOptions, TangentialSolution};
 
 /// the output folder: `--out DIR` on the command line, else `figures/` of the crate.
@@ -702,4 +703,197 @@ pub fn figure6(out: &Path) -> Result<Vec<String>> {
     .write_svg(&out.join("fig6.svg"))?;
     write_columns(&out.join("fig6.csv"), &header, &columns)?;
     Ok(findings)
+}
+
+/// the output names of Tables 4-6, with their approximation: (column key, approximation).
+pub const SLIP_COLUMNS: [(&str, Approximation); 7] = [
+    ("px_over_f_pz/A", Approximation::Stiff),
+    ("px_over_f_pz/B", Approximation::Soft),
+    ("delta_mu1_a_over_px/A", Approximation::Stiff),
+    ("delta_mu1_a_over_px/B", Approximation::Soft),
+    ("center_symmetric_shear/A", Approximation::Stiff),
+    ("center_symmetric_shear/B", Approximation::Soft),
+    ("delta_over_f/A", Approximation::Stiff),
+];
+
+/// the value of one Table 4-6 column of a solution.
+pub fn slip_value(column: &str, s: &SlipSolution) -> f64 {
+    match column.split('/').next().unwrap_or("") {
+        "px_over_f_pz" => s.px_over_f_pz,
+        "delta_mu1_a_over_px" => s.delta_mu1_a_over_px,
+        "center_symmetric_shear" => s.center_symmetric_shear,
+        _ => s.delta_over_f,
+    }
+}
+
+/// a computed micro-slip table (4, 5 or 6).
+pub struct SlipTable {
+    /// (stick ratio, stiff solution, soft solution) per printed row.
+    pub solutions: Vec<(f64, SlipSolution, SlipSolution)>,
+    /// every compared entry (including the paper's blank cells, as not printed).
+    pub entries: Vec<Entry>,
+}
+
+/// computes every entry of `table4`, `table5` or `table6` and compares it with the paper.
+pub fn slip_table(name: &str, options: &SlipOptions) -> Result<SlipTable> {
+    let paper = paper();
+    let table = paper
+        .table(name)
+        .ok_or_else(|| crate::Error::invalid("table", name, "table4, table5 or table6"))?;
+    let materials = table_materials(table)?;
+    let lam = table.a_over_h.unwrap_or(5.0);
+    let problem = SlipProblem::new(&materials, lam, options)?;
+    let mut solutions = Vec::new();
+    let mut entries = Vec::new();
+    for row in &table.rows {
+        let gamma = row.stick_ratio.unwrap_or(0.5);
+        let a = problem.solve(gamma, Approximation::Stiff)?;
+        let b = problem.solve(gamma, Approximation::Soft)?;
+        let key = row_key(row);
+        for (col, approx) in SLIP_COLUMNS {
+            let s = if approx == Approximation::Stiff {
+                &a
+            } else {
+                &b
+            };
+            entries.push(judge(
+                &paper,
+                name,
+                &key,
+                &format!("c/a = {key}"),
+                col,
+                slip_value(col, s),
+                row.values.get(col).map(|s| s.as_str()),
+            ));
+        }
+        solutions.push((gamma, a, b));
+    }
+    Ok(SlipTable { solutions, entries })
+}
+
+/// `reproduce_table4` / `5` / `6`: prints the comparison (A and B rows) and writes
+/// `<name>.csv` (both approximations on a fine c/a grid) and `<name>.svg`.
+pub fn run_slip_table(name: &str) -> ExitCode {
+    let start = std::time::Instant::now();
+    let out = output_dir();
+    let options = SlipOptions::default();
+    let result = (|| -> Result<bool> {
+        let t = slip_table(name, &options)?;
+        let paper = paper();
+        let table = paper.table(name).expect("exists");
+        println!(
+            "{}",
+            format_entries(&format!("{name}: {}", table.provenance), &t.entries)
+        );
+        let worst = t.solutions.iter().fold(0.0f64, |m, (_, a, b)| {
+            m.max(a.error_estimate).max(b.error_estimate)
+        });
+        println!("largest error estimate of an entry: {worst:.1e} (N against 2N)");
+        let materials = table_materials(table)?;
+        let problem = SlipProblem::new(&materials, table.a_over_h.unwrap_or(5.0), &options)?;
+        let grid: Vec<f64> = (1..=49).map(|k| 0.02 * k as f64).collect();
+        let mut rows = Vec::new();
+        for &g in &grid {
+            let a = problem.solve(g, Approximation::Stiff)?;
+            let b = problem.solve(g, Approximation::Soft)?;
+            rows.push(vec![
+                g,
+                a.px_over_f_pz,
+                b.px_over_f_pz,
+                a.delta_mu1_a_over_px,
+                b.delta_mu1_a_over_px,
+                a.center_symmetric_shear,
+                b.center_symmetric_shear,
+                a.delta_over_f,
+            ]);
+        }
+        let header = [
+            "stick_ratio",
+            "px_over_f_pz_A",
+            "px_over_f_pz_B",
+            "delta_mu1_a_over_px_A",
+            "delta_mu1_a_over_px_B",
+            "center_symmetric_shear_A",
+            "center_symmetric_shear_B",
+            "delta_over_f_A",
+        ];
+        write_csv(&out.join(format!("{name}.csv")), &header, &rows)?;
+        let titles = [
+            "Px/(f Pz)",
+            "Delta mu1 a / Px",
+            "centre symmetric shear",
+            "delta/f",
+        ];
+        let mut charts = Vec::new();
+        for (k, title) in titles.iter().enumerate() {
+            let cols: Vec<(usize, &str)> = if k == 3 {
+                vec![(7, "A (stiff)")]
+            } else {
+                vec![(1 + 2 * k, "A (stiff)"), (2 + 2 * k, "B (soft)")]
+            };
+            let curves = cols
+                .iter()
+                .map(|&(c, l)| Curve {
+                    label: l.to_string(),
+                    points: rows.iter().map(|r| (r[0], r[c])).collect(),
+                    dashed: l.starts_with('B'),
+                })
+                .collect();
+            let mut markers = Vec::new();
+            for (col, approx) in SLIP_COLUMNS.iter().filter(|(c, _)| {
+                c.starts_with(
+                    [
+                        "px_over_f_pz",
+                        "delta_mu1_a_over_px",
+                        "center_symmetric_shear",
+                        "delta_over_f",
+                    ][k],
+                )
+            }) {
+                markers.push(Markers {
+                    label: format!(
+                        "paper {}",
+                        if *approx == Approximation::Stiff {
+                            "A"
+                        } else {
+                            "B"
+                        }
+                    ),
+                    points: table
+                        .rows
+                        .iter()
+                        .filter_map(|r| Some((r.stick_ratio?, r.values.get(*col)?.parse().ok()?)))
+                        .collect(),
+                });
+            }
+            charts.push(Chart {
+                title,
+                x_label: "c/a",
+                y_label: title,
+                x_scale: Scale::Linear,
+                y_scale: Scale::Linear,
+                curves,
+                markers,
+            });
+        }
+        write_panels(&out.join(format!("{name}.svg")), &charts, 480, 420)?;
+        println!(
+            "wrote {} and {}",
+            out.join(format!("{name}.csv")).display(),
+            out.join(format!("{name}.svg")).display()
+        );
+        Ok(all_accounted_for(&t.entries))
+    })();
+    println!("time: {:.2} s", start.elapsed().as_secs_f64());
+    match result {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => {
+            eprintln!("{name}: unexplained mismatches with the paper (see above)");
+            ExitCode::from(1)
+        }
+        Err(e) => {
+            eprintln!("{name}: {e}");
+            ExitCode::from(2)
+        }
+    }
 }

@@ -34,7 +34,8 @@
 //!    \sum_j c_j T_{2j}(t)\,dt, \qquad
 //!    \tilde G'(\sigma) = -2\sigma - \frac{\lambda^2}{\pi}\int_{-1}^{1}F'(\lambda(\sigma-t))
 //!    \sum_j c_j T_{2j}(t)\,dt, $$
-//! by the $t$ rule above, sampled at the $2m-1$ Chebyshev-Lobatto points of $[0, 1]$:
+//! by the $t$ rule above, sampled at Chebyshev-Lobatto points of $[0, 1]$ (about
+//! $\sqrt2\,m + 17$ of them, as many as resolve what the $m$ terms do on $[-1, 1]$):
 //! differentiating the expansion term by term amplifies the rounding of the $c_j$ like
 //! $(2m)^2$ ($10^{-9}$ in $C_3$ at $m = 480$, $\lambda = 20$), the integral does not.
 //!
@@ -83,6 +84,30 @@ fn quadrature_sizes(lambda: f64, m: usize) -> (usize, usize) {
     let ns = m + (20.0 / log_rho).ceil() as usize + 16;
     let nt = 2 * m + (40.0 / log_rho).ceil() as usize + 16;
     (even(ns), even(nt))
+}
+
+/// $\ln\rho$ of the Bernstein ellipse of $[-1, 1]$ through $z = x + iy$.
+fn bernstein_log_rho(x: f64, y: f64) -> f64 {
+    let a = 0.5 * ((x - 1.0).hypot(y) + (x + 1.0).hypot(y));
+    (a + (a * a - 1.0).max(0.0).sqrt()).ln()
+}
+
+/// the degree of the series for $G$ on $[0, 1]$ that resolves what $m$ even terms on
+/// $[-1, 1]$ do. The integral $\int_{-1}^1 F(\lambda(\sigma-t))G(t)\,dt$ is singular only
+/// where a singularity $\sigma - t = \pm 2i/\lambda$ meets an end of the range, at
+/// $\sigma = \pm1 \pm 2i/\lambda$; this point limits the coefficients to $\rho_1^{-2j}$
+/// ($T_{2j}$ on $[-1, 1]$) and $\rho_2^{-d}$ (degree $d$ on $[0, 1]$, where it sits at
+/// $1 + 4i/\lambda$ in the variable $2\sigma - 1$), so $d = 2m\ln\rho_1/\ln\rho_2 + 16$
+/// (about $\sqrt2\,m + 16$ for large $\lambda$).
+fn sample_degree(lambda: f64, m: usize) -> usize {
+    if lambda == 0.0 {
+        return 2 * m;
+    }
+    let b = 2.0 / lambda;
+    let ratio = 2.0 * bernstein_log_rho(1.0, b) / bernstein_log_rho(1.0, 2.0 * b);
+    std::env::var("SD")
+        .map(|v| v.parse().unwrap())
+        .unwrap_or((m as f64 * ratio).ceil() as usize + 16)
 }
 
 /// the positive half of Fejér's first rule with `n` (even) nodes on $[-1, 1]$: nodes
@@ -192,9 +217,7 @@ fn solve_level(lambda: f64, transform: Option<&CosineTransform>, m: usize) -> Re
         .iter()
         .fold(0.0f64, |t, x| t.max(x.abs()))
         / scale.max(f64::MIN_POSITIVE);
-    // G has degree 2m-2 and is resolved by it: sample as many Lobatto points on [0, 1]
-    let degree = 2 * m - 2;
-    let xs = ChebSeries::lobatto_points(0.0, 1.0, degree);
+    let xs = ChebSeries::lobatto_points(0.0, 1.0, sample_degree(lambda, m));
     // the iterated (Sloan) solution G = C1 - x^2 - (lambda/pi) int F G and its derivative,
     // with int F G by the t rule of the matrix: differentiating the expansion term by term
     // instead amplifies the rounding of the coefficients like m^2 (seen: 1e-9 in C3 at m = 480)
@@ -378,6 +401,33 @@ mod tests {
                 .map(|(k, c)| c * (k as f64 * th).cos())
                 .sum();
             assert!((cheb_eval(&e, x) - v).abs() < 1e-14);
+        }
+    }
+}
+
+#[cfg(test)]
+mod scratch {
+    use super::*;
+    #[test]
+    fn scratch_profile() {
+        let mat = Materials::new(10.0, 0.49, 0.3).unwrap();
+        let lam = 20.0;
+        let body = LayeredBody::new(&mat);
+        let t = normal_transform(&body, lam, Default::default());
+        let c3ref = 1.3537099415236671;
+        for m in [60, 120] {
+            let l = solve_level(lam, t.as_deref(), m).unwrap();
+            let cs = l.dg.coeffs();
+            let n = cs.len();
+            println!(
+                "m {m} d {}: dc3 {:.2e} dc2 {:.2e} dg(1e-3) {:.3e} tail {:.1e} {:.1e}",
+                sample_degree(lam, m),
+                l.c3 / c3ref - 1.0,
+                l.c2 / 12.6981526296050635 - 1.0,
+                l.dg.eval(1e-3),
+                cs[n - 1],
+                cs[n - 2]
+            );
         }
     }
 }

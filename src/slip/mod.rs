@@ -27,4 +27,4 @@
 
 mod solve;
 
-pub use solve::{Approximation, SlipOptions, SlipProblem, SlipSolution};
+pub use solve::{Approximation, LoadState, SlipOptions, SlipProblem, SlipSolution, STICK_RANGE};

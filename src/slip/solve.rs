@@ -10,7 +10,7 @@ use crate::fredholm::nystrom::{half_range_rule, solve_system};
 use crate::kernels::LayeredBody;
 use crate::materials::{check_non_negative, Materials};
 use crate::normal::{solve_normal, NormalOptions, NormalSolution};
-use crate::quadrature::gauss_legendre_on;
+use crate::quadrature::composite_rule;
 use crate::tangential::solve::volterra_matrix;
 use crate::tangential::TangentialKernels;
 use crate::transform::BetaRule;
@@ -202,7 +202,20 @@ impl SlipProblem {
         let (hs, hw) = half_range_rule(n);
         let s: Vec<f64> = hs.iter().map(|x| gamma * x).collect();
         let w: Vec<f64> = hw.iter().map(|x| gamma * x).collect();
-        let (t, wt) = gauss_legendre_on(m, gamma, 1.0);
+        // the annulus on panels doubling in width from r = c: the integrands of the centre
+        // stress behave like 1/t^2 on the scale c
+        let mut breaks = vec![gamma];
+        while breaks.last().copied().unwrap_or(1.0) * 2.0 < 1.0 {
+            let b = breaks.last().copied().unwrap_or(1.0) * 2.0;
+            breaks.push(b);
+        }
+        if breaks.len() > 1 && 1.0 - breaks.last().copied().unwrap_or(0.0) < 0.5 * gamma {
+            breaks.pop();
+        }
+        breaks.push(1.0);
+        let rule = composite_rule(&breaks, (m / 2).max(8));
+        let (t, wt) = (rule.nodes, rule.weights);
+        let m = t.len();
         let phi = |x: f64| self.normal.copson(x);
         let phi_t: Vec<f64> = t.iter().map(|&x| phi(x)).collect();
         let phi_g = phi(gamma);
@@ -422,5 +435,64 @@ impl SlipProblem {
             }
         }
         Ok(out)
+    }
+}
+
+/// the answer of load control: a stick ratio, or gross sliding when $P_x \ge fP_z$.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LoadState {
+    /// partial slip with this solution.
+    PartialSlip(SlipSolution),
+    /// $P_x \ge f P_z$: the whole contact slides; no stick circle exists.
+    GrossSliding,
+}
+
+/// the resolvable stick ratios of load control.
+pub const STICK_RANGE: (f64, f64) = (1e-3, 1.0 - 1e-3);
+
+impl SlipProblem {
+    /// load control: the stick ratio $c/a$ at which the tangential load is
+    /// `px_over_f_pz` $= P_x/(fP_z)$ (Brent's method, crate `roots`, on
+    /// [`STICK_RANGE`]; $P_x/(fP_z)$ falls monotonically from 1 to 0 as $c/a$ grows).
+    pub fn stick_ratio_for_load(
+        &self,
+        px_over_f_pz: f64,
+        approximation: Approximation,
+    ) -> Result<LoadState> {
+        if !px_over_f_pz.is_finite() || px_over_f_pz <= 0.0 {
+            return Err(Error::invalid(
+                "px_over_f_pz",
+                px_over_f_pz,
+                "a positive number (>= 1 means gross sliding)",
+            ));
+        }
+        if px_over_f_pz >= 1.0 {
+            return Ok(LoadState::GrossSliding);
+        }
+        let g = |c: f64| -> f64 {
+            self.solve(c, approximation)
+                .map(|s| s.px_over_f_pz - px_over_f_pz)
+                .unwrap_or(f64::NAN)
+        };
+        let (lo, hi) = STICK_RANGE;
+        let (glo, ghi) = (g(lo), g(hi));
+        if !(glo >= 0.0 && ghi <= 0.0) {
+            return Err(Error::not_converged(
+                "load control",
+                format!(
+                    "P_x/(f P_z) = {px_over_f_pz} lies outside what stick ratios in [{lo}, {hi}] reach \
+                     ({:.6} .. {:.6})",
+                    ghi + px_over_f_pz,
+                    glo + px_over_f_pz
+                ),
+            ));
+        }
+        let mut conv = roots::SimpleConvergency {
+            eps: 1e-12,
+            max_iter: 100,
+        };
+        let c = roots::find_root_brent(lo, hi, g, &mut conv)
+            .map_err(|e| Error::not_converged("load control", format!("{e:?}")))?;
+        Ok(LoadState::PartialSlip(self.solve(c, approximation)?))
     }
 }

@@ -1,0 +1,151 @@
+//! micro-slip: Cattaneo-Mindlin for homogeneous pairs, the no-slip limit c -> a, convergence,
+//! load control and refusals.
+
+use coated_contact::slip::{Approximation, LoadState, SlipOptions, SlipProblem};
+use coated_contact::tangential::solve_tangential;
+use coated_contact::transform::BetaRule;
+use coated_contact::Materials;
+
+fn cattaneo_mindlin(nu: f64, g: f64) -> (f64, f64, f64) {
+    // P_x/(f P_z) = 1 - g^3; Delta mu a / P_x = 3(2 - nu)(1 - g^2)/(16 (1 - g^3));
+    // centre shear: Mindlin's -(3/2)(1 - g)/(1 - g^3) = -(3/2)/(1 + g + g^2)
+    (
+        1.0 - g * g * g,
+        3.0 * (2.0 - nu) * (1.0 - g * g) / (16.0 * (1.0 - g * g * g)),
+        -1.5 / (1.0 + g + g * g),
+    )
+}
+
+#[test]
+fn homogeneous_pairs_give_cattaneo_mindlin_in_both_approximations() {
+    let mut worst = 0.0f64;
+    for (m, lam) in [
+        (Materials::homogeneous(0.3).unwrap(), 3.0),
+        (Materials::new(2.0, 0.25, 0.3).unwrap(), 0.0),
+    ] {
+        let p = SlipProblem::new(&m, lam, &SlipOptions::default()).unwrap();
+        for g in [0.05, 0.3, 0.6, 0.9, 0.98] {
+            let (px, d, c) = cattaneo_mindlin(m.nu1, g);
+            for ap in [Approximation::Stiff, Approximation::Soft] {
+                let s = p.solve(g, ap).unwrap();
+                let diff = (s.px_over_f_pz - px)
+                    .abs()
+                    .max((s.delta_mu1_a_over_px - d).abs())
+                    .max((s.center_symmetric_shear - c).abs())
+                    .max(s.delta_over_f.abs());
+                assert!(
+                    diff < 1e-10,
+                    "{m:?} a/H {lam} c/a {g} {ap:?}: {s:?} (max abs diff {diff:.1e})"
+                );
+                worst = worst.max(diff);
+            }
+        }
+    }
+    println!("max abs difference from Cattaneo-Mindlin: {worst:.2e}");
+}
+
+#[test]
+fn full_stick_recovers_the_no_slip_compliance() {
+    // Delta mu1 a / P_x -> C_x mu1 a / 2 as c -> a, the gap shrinking like (1 - c/a)
+    for m in [
+        Materials::rigid_substrate(0.3).unwrap(),
+        Materials::new(2.0, 0.3, 0.28).unwrap(),
+    ] {
+        let lam = 2.0;
+        let half = solve_tangential(&m, lam, &Default::default())
+            .unwrap()
+            .compliance
+            / 2.0;
+        let p = SlipProblem::new(&m, lam, &SlipOptions::default()).unwrap();
+        let mut prev = f64::INFINITY;
+        for g in [0.9, 0.95, 0.975, 0.9875] {
+            let s = p.solve(g, Approximation::Stiff).unwrap();
+            let gap = (s.delta_mu1_a_over_px - half).abs();
+            println!(
+                "{}: c/a {g}: Delta mu1 a/Px {:.6} vs C_x mu1 a/2 {half:.6}",
+                m.mu_ratio, s.delta_mu1_a_over_px
+            );
+            assert!(gap < prev && gap < 0.5 * (1.0 - g), "gap {gap:.2e}");
+            prev = gap;
+        }
+    }
+}
+
+#[test]
+fn table_outputs_converge_in_nodes_and_beta_rule() {
+    let mut worst = 0.0f64;
+    for (g, n1, n0) in [(0.0, 0.3, 0.0), (2.0, 0.3, 0.28)] {
+        let m = Materials::new(g, n1, n0).unwrap();
+        let a = SlipProblem::new(&m, 5.0, &SlipOptions::default()).unwrap();
+        let b = SlipProblem::new(
+            &m,
+            5.0,
+            &SlipOptions {
+                tolerance: 1e-11,
+                beta_rule: BetaRule::refined(),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        for c in [0.2, 0.6, 0.8] {
+            for ap in [Approximation::Stiff, Approximation::Soft] {
+                let (x, y) = (a.solve(c, ap).unwrap(), b.solve(c, ap).unwrap());
+                assert!(x.error_estimate < 1e-8);
+                for (u, v) in [
+                    (x.px_over_f_pz, y.px_over_f_pz),
+                    (x.delta_mu1_a_over_px, y.delta_mu1_a_over_px),
+                    (x.center_symmetric_shear, y.center_symmetric_shear),
+                    (x.delta_over_f, y.delta_over_f),
+                ] {
+                    worst = worst.max((u - v).abs() / v.abs().max(1e-3));
+                }
+            }
+        }
+    }
+    println!("max rel difference between resolutions and beta rules: {worst:.2e}");
+    assert!(worst < 1e-7);
+}
+
+#[test]
+fn load_control_finds_the_stick_ratio_and_reports_gross_sliding() {
+    let m = Materials::rigid_substrate(0.3).unwrap();
+    let p = SlipProblem::new(&m, 2.0, &SlipOptions::default()).unwrap();
+    for target in [0.1, 0.5, 0.9, 0.999] {
+        match p.stick_ratio_for_load(target, Approximation::Soft).unwrap() {
+            LoadState::PartialSlip(s) => {
+                assert!((s.px_over_f_pz - target).abs() < 1e-9, "{target}: {s:?}");
+                assert!(s.stick_ratio > 0.0 && s.stick_ratio < 1.0);
+            }
+            LoadState::GrossSliding => panic!("{target} is partial slip"),
+        }
+    }
+    assert_eq!(
+        p.stick_ratio_for_load(1.0, Approximation::Soft).unwrap(),
+        LoadState::GrossSliding
+    );
+    assert_eq!(
+        p.stick_ratio_for_load(1.7, Approximation::Stiff).unwrap(),
+        LoadState::GrossSliding
+    );
+    assert!(p.stick_ratio_for_load(-0.1, Approximation::Soft).is_err());
+    assert!(p
+        .stick_ratio_for_load(f64::NAN, Approximation::Soft)
+        .is_err());
+}
+
+#[test]
+fn bad_stick_ratios_are_refused() {
+    let p = SlipProblem::new(
+        &Materials::rigid_substrate(0.3).unwrap(),
+        1.0,
+        &SlipOptions::default(),
+    )
+    .unwrap();
+    for c in [0.0, 1.0, -0.2, 1.5, f64::NAN, f64::INFINITY] {
+        let e = p.solve(c, Approximation::Soft).unwrap_err().to_string();
+        assert!(
+            e.contains("stick_ratio") && e.contains("between 0 and 1"),
+            "{e}"
+        );
+    }
+}
