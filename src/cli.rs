@@ -10,6 +10,7 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::materials::{check_non_negative, Materials};
 use crate::normal::{solve_normal, NormalOptions, NormalSolution};
+use crate::slip::{Approximation, SlipOptions, SlipProblem};
 use crate::tangential::{solve_tangential, TangentialOptions};
 
 /// command line.
@@ -54,6 +55,13 @@ pub struct CoefficientsArgs {
     /// also solve the no-slip tangential problem (initial compliance, paper section 3).
     #[arg(long)]
     pub tangential: bool,
+    /// c/a, stick circle over contact radius, in (0, 1): adds the micro-slip solution
+    /// (paper section 4; implies --tangential).
+    #[arg(long = "stick-ratio", allow_hyphen_values = true)]
+    pub stick_ratio: Option<String>,
+    /// the micro-slip approximation: soft (B, default) or stiff (A).
+    #[arg(long = "approx", default_value = "soft")]
+    pub approx: String,
     /// print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -99,6 +107,28 @@ pub struct CoefficientsJson {
     /// the tangential no-slip result, when `--tangential` is given.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tangential: Option<TangentialJson>,
+    /// the micro-slip result, when `--stick-ratio` is given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub slip: Option<SlipJson>,
+}
+
+/// the `slip` member of the JSON answer.
+#[derive(Debug, Serialize)]
+pub struct SlipJson {
+    /// $c/a$.
+    pub stick_ratio: f64,
+    /// `soft` or `stiff`.
+    pub approximation: &'static str,
+    /// $P_x/(fP_z)$.
+    pub px_over_f_pz: f64,
+    /// $\Delta\mu_1 a/P_x$ (one body).
+    pub delta_mu1_a_over_px: f64,
+    /// $\tfrac12[\tau_{zr}^{(1)} - \tau_{z\theta}^{(1)}]$ at $r = 0$ over $P_x/(\pi a^2)$.
+    pub center_symmetric_shear: f64,
+    /// $\delta/f$ (0 for soft).
+    pub delta_over_f: f64,
+    /// relative error estimate.
+    pub error_estimate: f64,
 }
 
 /// the `tangential` member of the JSON answer.
@@ -165,8 +195,26 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
     for (n, v) in [("C1", s.c1), ("C2", s.c2), ("C3", s.c3)] {
         finite_check(n, v)?;
     }
-    // nothing tangential is computed unless asked for
-    let t = if args.tangential {
+    // the slip inputs are checked before any solve
+    let slip_in = match &args.stick_ratio {
+        Some(text) => {
+            let c = parse_number("--stick-ratio", text, "a number strictly between 0 and 1")?;
+            if !(c > 0.0 && c < 1.0) {
+                return Err(Error::invalid(
+                    "--stick-ratio",
+                    c,
+                    "a number strictly between 0 and 1",
+                ));
+            }
+            Some((c, Approximation::parse("--approx", &args.approx)?))
+        }
+        None => {
+            Approximation::parse("--approx", &args.approx)?;
+            None
+        }
+    };
+    // nothing tangential is computed unless asked for; --stick-ratio implies it
+    let t = if args.tangential || slip_in.is_some() {
         let o = TangentialOptions {
             tolerance,
             ..TangentialOptions::default()
@@ -176,6 +224,24 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
         Some(t)
     } else {
         None
+    };
+    let slip = match slip_in {
+        Some((c, ap)) => {
+            let o = SlipOptions {
+                tolerance: tolerance.max(1e-12),
+                ..SlipOptions::default()
+            };
+            let r = SlipProblem::new(&materials, a_over_h, &o)?.solve(c, ap)?;
+            for v in [
+                r.px_over_f_pz,
+                r.delta_mu1_a_over_px,
+                r.center_symmetric_shear,
+            ] {
+                finite_check("micro-slip output", v)?;
+            }
+            Some(r)
+        }
+        None => None,
     };
     if args.json {
         let j = CoefficientsJson {
@@ -196,6 +262,15 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 error_estimate: t.error_estimate,
                 nodes: t.nodes,
             }),
+            slip: slip.as_ref().map(|r| SlipJson {
+                stick_ratio: r.stick_ratio,
+                approximation: r.approximation.name(),
+                px_over_f_pz: r.px_over_f_pz,
+                delta_mu1_a_over_px: r.delta_mu1_a_over_px,
+                center_symmetric_shear: r.center_symmetric_shear,
+                delta_over_f: r.delta_over_f,
+                error_estimate: r.error_estimate,
+            }),
         };
         Ok(serde_json::to_string_pretty(&j).expect("serialisable"))
     } else {
@@ -204,6 +279,18 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
             text.push_str(&format!(
                 "\ntangential, no slip: C_x mu1 a = 2 Delta mu1 a / P_x = {:.10}   (relative error estimate {:.1e})\n",
                 t.compliance, t.error_estimate
+            ));
+        }
+        if let Some(r) = &slip {
+            text.push_str(&format!(
+                "micro-slip ({} approximation), c/a = {}:\n  P_x/(f P_z) = {:.10}\n  Delta mu1 a / P_x = {:.10}   (one body)\n  (1/2)[tau_zr - tau_ztheta](0) / (P_x/(pi a^2)) = {:.10}\n  delta/f = {:.10}\n  relative error estimate {:.1e}\n",
+                r.approximation.name(),
+                r.stick_ratio,
+                r.px_over_f_pz,
+                r.delta_mu1_a_over_px,
+                r.center_symmetric_shear,
+                r.delta_over_f,
+                r.error_estimate
             ));
         }
         Ok(text)

@@ -195,3 +195,92 @@ fn default_run_prints_a_physical_report() {
     }
     assert!(!out.contains("NaN") && !out.contains("inf"));
 }
+
+#[test]
+fn stick_ratio_adds_the_slip_member_and_bad_values_are_refused() {
+    let (code, out, err) = run(&[
+        "coefficients",
+        "--mu-ratio",
+        "2",
+        "--nu1",
+        "0.3",
+        "--nu0",
+        "0.28",
+        "--a-over-h",
+        "5",
+        "--stick-ratio",
+        "0.4",
+        "--approx",
+        "stiff",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let s = &v["slip"];
+    let m = coated_contact::Materials::new(2.0, 0.3, 0.28).unwrap();
+    let p = coated_contact::slip::SlipProblem::new(&m, 5.0, &Default::default()).unwrap();
+    let r = p
+        .solve(0.4, coated_contact::slip::Approximation::Stiff)
+        .unwrap();
+    for (k, x) in [
+        ("px_over_f_pz", r.px_over_f_pz),
+        ("delta_mu1_a_over_px", r.delta_mu1_a_over_px),
+        ("center_symmetric_shear", r.center_symmetric_shear),
+        ("delta_over_f", r.delta_over_f),
+    ] {
+        let got = s[k].as_f64().expect(k);
+        assert!(
+            (got - x).abs() <= 1e-8 * x.abs().max(1e-3),
+            "{k}: {got} vs {x}"
+        );
+    }
+    assert!(
+        v["tangential"]["compliance"].is_f64(),
+        "--stick-ratio implies --tangential"
+    );
+    let (code, out, _) = run(&[
+        "coefficients",
+        "--mu-ratio",
+        "0",
+        "--nu1",
+        "0.3",
+        "--a-over-h",
+        "1",
+        "--stick-ratio",
+        "0.5",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(
+        v["slip"]["delta_over_f"].as_f64(),
+        Some(0.0),
+        "soft is the default"
+    );
+    for (c, ap) in [
+        ("1", "soft"),
+        ("0", "soft"),
+        ("-0.3", "soft"),
+        ("x", "soft"),
+        ("0.5", "medium"),
+    ] {
+        let (code, _, err) = run(&[
+            "coefficients",
+            "--mu-ratio",
+            "0",
+            "--nu1",
+            "0.3",
+            "--a-over-h",
+            "1",
+            "--stick-ratio",
+            c,
+            "--approx",
+            ap,
+        ]);
+        assert_eq!(code, 2, "{c} {ap}");
+        assert!(
+            err.contains("--stick-ratio") || err.contains("--approx"),
+            "{err}"
+        );
+    }
+}

@@ -129,6 +129,14 @@ fn galerkin_is_hertz_at_zero_a_over_h_and_for_a_homogeneous_pair() {
     println!("Hertz: max abs {worst_abs:.2e}, max rel {worst_rel:.2e}, pressure {worst_p:.2e}");
 }
 
+/// the Galerkin estimate at tolerance 1e-5 against the true error (a Nystrom solve at
+/// tolerance 1e-12, same beta rule, so only the discretisation differs): the estimate must lie
+/// in [true error, 1e4 true error] unless the true error is below what the reference resolves,
+/// max(1e-13, the reference's own estimate). Observed: doubling m squares a geometric error,
+/// so the returned 2m solution is at the rounding floor (1e-15..3e-13) in every case tried,
+/// and the estimate (the m/2m change, 1e-15..4e-7) over-states it by up to 1e7; where the
+/// estimate is itself at the floor it can fall a little below the measured difference
+/// (1.7e-13 against 2.7e-13 at a/H = 20), which is the reference's noise as much as ours.
 #[test]
 fn galerkin_error_estimate_brackets_the_true_error_of_a_coarse_solve() {
     let coarse = NormalOptions {
@@ -154,17 +162,25 @@ fn galerkin_error_estimate_brackets_the_true_error_of_a_coarse_solve() {
         let f = solve_normal(&m, lam, &fine).unwrap();
         let (abs_err, true_err) = diff(&c, &f);
         let est = c.error_estimate;
+        let floor = 1e-13f64.max(f.error_estimate);
         let ratio = est / true_err;
+        let bracketed = true_err <= est && est <= 1e4 * true_err;
         println!(
             "{m:?} a/H {lam}: m {}, estimate {est:.2e}, true error {true_err:.2e} (abs \
-             {abs_err:.2e}), ratio {ratio:.1e}",
-            c.nodes
+             {abs_err:.2e}), ratio {ratio:.1e}, reference floor {floor:.1e}: {}",
+            c.nodes,
+            if bracketed {
+                "bracketed"
+            } else if true_err < floor {
+                "true error below the reference floor"
+            } else {
+                "NOT bracketed"
+            }
         );
-        let bracketed = true_err <= est && est <= 1e4 * true_err;
-        if !(est <= 1e-5 && (bracketed || true_err < 1e-13)) {
+        if !(est <= 1e-5 && (bracketed || true_err < floor)) {
             failures.push(format!(
                 "{m:?} a/H {lam}: estimate {est:.2e}, true error {true_err:.2e} (max abs \
-                 {abs_err:.2e})"
+                 {abs_err:.2e}), reference floor {floor:.1e}"
             ));
         }
     }

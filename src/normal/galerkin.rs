@@ -105,9 +105,7 @@ fn sample_degree(lambda: f64, m: usize) -> usize {
     }
     let b = 2.0 / lambda;
     let ratio = 2.0 * bernstein_log_rho(1.0, b) / bernstein_log_rho(1.0, 2.0 * b);
-    std::env::var("SD")
-        .map(|v| v.parse().unwrap())
-        .unwrap_or((m as f64 * ratio).ceil() as usize + 16)
+    (m as f64 * ratio).ceil() as usize + 16
 }
 
 /// the positive half of Fejér's first rule with `n` (even) nodes on $[-1, 1]$: nodes
@@ -401,33 +399,6 @@ mod tests {
                 .map(|(k, c)| c * (k as f64 * th).cos())
                 .sum();
             assert!((cheb_eval(&e, x) - v).abs() < 1e-14);
-        }
-    }
-}
-
-#[cfg(test)]
-mod scratch {
-    use super::*;
-    #[test]
-    fn scratch_profile() {
-        let mat = Materials::new(10.0, 0.49, 0.3).unwrap();
-        let lam = 20.0;
-        let body = LayeredBody::new(&mat);
-        let t = normal_transform(&body, lam, Default::default());
-        let c3ref = 1.3537099415236671;
-        for m in [60, 120] {
-            let l = solve_level(lam, t.as_deref(), m).unwrap();
-            let cs = l.dg.coeffs();
-            let n = cs.len();
-            println!(
-                "m {m} d {}: dc3 {:.2e} dc2 {:.2e} dg(1e-3) {:.3e} tail {:.1e} {:.1e}",
-                sample_degree(lam, m),
-                l.c3 / c3ref - 1.0,
-                l.c2 / 12.6981526296050635 - 1.0,
-                l.dg.eval(1e-3),
-                cs[n - 1],
-                cs[n - 2]
-            );
         }
     }
 }
