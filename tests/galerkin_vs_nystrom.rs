@@ -32,13 +32,13 @@ fn compare(cases: &[(Materials, f64)], limit: f64) {
             .unwrap_or_else(|e| panic!("{m:?} a/H {lam}: Nystrom failed: {e}"));
         let (da, dr) = diff(&g, &n);
         println!(
-            "Gamma {:>6} nu1 {:.2} nu0 {:.2} a/H {lam:>4}: m {:>3} (est {:.1e}) vs n {:>4} (est {:.1e}): \
-             max abs {da:.2e}, max rel {dr:.2e}",
+            "Gamma {:>6} nu1 {:.2} nu0 {:.2} a/H {lam:>4}: m {:>3} (est {:.1e}) vs n {:>4} \
+             (est {:.1e}): max abs {da:.2e}, max rel {dr:.2e}",
             m.mu_ratio, m.nu1, m.nu0, g.nodes, g.error_estimate, n.nodes, n.error_estimate
         );
         worst_abs = worst_abs.max(da);
         worst_rel = worst_rel.max(dr);
-        if !(dr <= limit) {
+        if dr.is_nan() || dr > limit {
             failures.push(format!(
                 "{m:?} a/H {lam}: max abs {da:.2e}, max rel {dr:.2e}"
             ));

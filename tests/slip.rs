@@ -149,3 +149,34 @@ fn bad_stick_ratios_are_refused() {
         );
     }
 }
+
+#[test]
+fn soft_shear_profile_is_continuous_and_meets_the_friction_bound() {
+    // homogeneous: Cattaneo-Mindlin's shear over f p_mean is -(3/2)[sqrt(1 - rho^2) - sqrt(g^2 - rho^2)]
+    // inside the stick circle and -(3/2) sqrt(1 - rho^2) outside
+    let m = Materials::homogeneous(0.3).unwrap();
+    let p = SlipProblem::new(&m, 1.0, &SlipOptions::default()).unwrap();
+    let g = 0.6;
+    let rho: Vec<f64> = (0..20).map(|k| 0.05 * k as f64).collect();
+    let prof = p.soft_shear_profile(g, &rho).unwrap();
+    for (r, v) in rho.iter().zip(&prof) {
+        let stick = if *r < g { (g * g - r * r).sqrt() } else { 0.0 };
+        let exact = -1.5 * ((1.0 - r * r).sqrt() - stick);
+        assert!((v - exact).abs() < 1e-9, "rho {r}: {v} vs {exact}");
+    }
+    // layered: the profile is continuous at c and never exceeds the friction bound
+    let m = Materials::new(2.0, 0.3, 0.28).unwrap();
+    let p = SlipProblem::new(&m, 5.0, &SlipOptions::default()).unwrap();
+    // the stick-side shear meets the friction bound like sqrt(c - r) (as in Cattaneo's
+    // solution): at 1e-8 from c the gap is about 2 sqrt(2c 1e-8) ~ 2e-4
+    let fine: Vec<f64> = [0.4 - 1e-8, 0.4 + 1e-8].to_vec();
+    let v = p.soft_shear_profile(0.4, &fine).unwrap();
+    assert!((v[0] - v[1]).abs() < 1e-3, "jump at c: {v:?}");
+    let rho: Vec<f64> = (0..40).map(|k| 0.025 * k as f64).collect();
+    for (r, v) in rho.iter().zip(p.soft_shear_profile(0.4, &rho).unwrap()) {
+        assert!(
+            v.abs() <= p.normal().pressure(*r) + 1e-9,
+            "rho {r}: |{v}| exceeds the bound"
+        );
+    }
+}

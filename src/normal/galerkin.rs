@@ -18,9 +18,10 @@
 //! $d_0 = \pi$, $d_i = \pi/2$. The double integrals are sums of low rank,
 //! $K \approx A^{\mathsf T}\Phi B$: Gauss-Chebyshev in $s$ ($N_s$ nodes, weights $\pi/N_s$) and
 //! Fejér's first rule in $t$ ($N_t$ Chebyshev nodes), both folded onto their positive halves
-//! by parity, $\Phi_{kl} = F(\lambda(s_k - t_l)) + F(\lambda(s_k + t_l))$. The integrands are
-//! analytic inside the Bernstein ellipse of parameter $\ln\rho = \operatorname{asinh}(2/\lambda)$
-//! (the strip $|\Im s| < 2/\lambda$ of $F(\lambda\,\cdot)$) times polynomials of degree
+//! by parity, $\Phi_{kl} = F(\lambda(s_k - t_l)) + F(\lambda(s_k + t_l))$. The integrands (in
+//! $t$ at fixed $s$; the inner integrals in $s$ conservatively) are analytic inside the
+//! Bernstein ellipse of parameter $\ln\rho = \operatorname{asinh}(2/\lambda)$ (the strip
+//! $|\Im s| < 2/\lambda$ of $F(\lambda\,\cdot)$) times polynomials of degree
 //! $< 2m$, so $N_s = m + \lceil 20/\ln\rho\rceil + 16$ (Gauss: error $\sim\rho^{2m-2N_s}$) and
 //! $N_t = 2m + \lceil 40/\ln\rho\rceil + 16$ (Fejér: error $\sim\rho^{2m-N_t}$) put the
 //! quadrature error below $e^{-40}$; for large $\lambda$ that is about $10\lambda$ and
@@ -42,7 +43,7 @@
 //! # accuracy control
 //! $m$ starts at $\max(8, n_{\rm start}, \lceil 3\lambda\rceil)$ and is doubled until
 //! (i) $C_1, C_2, C_3$ of $m$ and $2m$ agree to the tolerance and (ii) the trailing
-//! coefficients of the $2m$ expansion, $\max_{j \ge 2m-3}|c_j| / \sum_j|c_j|$ (a bound on
+//! coefficients of the $2m$ expansion, $\max_{j \ge 2m-3}|c_j| / \sum_j|c_j|$ (an estimate of
 //! the truncation error of $G$ relative to $\max|G|$), are below it too. The estimate reported
 //! is the larger of the two, which in practice is the $m$/$2m$ change: a pessimistic bound for
 //! the returned $2m$ values, since the error falls geometrically in $m$.
@@ -339,11 +340,11 @@ mod tests {
     fn fejer_rule_integrates_polynomials_and_analytic_functions() {
         let (t, w) = fejer_half(20);
         // even monomials: int_{-1}^1 t^{2k} = 2/(2k+1), exact for degree < 20
-        for k in 0..10 {
+        for k in 0..10i32 {
             let q: f64 = t
                 .iter()
                 .zip(&w)
-                .map(|(&x, &v)| 2.0 * v * x.powi(2 * k as i32))
+                .map(|(&x, &v)| 2.0 * v * x.powi(2 * k))
                 .sum();
             let exact = 2.0 / (2 * k + 1) as f64;
             assert!((q - exact).abs() < 1e-14, "t^{}: {q} vs {exact}", 2 * k);

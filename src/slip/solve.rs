@@ -105,6 +105,9 @@ struct Raw {
     delta_mu1_a_over_px: f64,
     center: f64,
     delta_over_f: f64,
+    /// $X_1$ at the stick-circle nodes and $f$ (for the shear profile).
+    x1: Vec<f64>,
+    f: f64,
 }
 
 impl SlipProblem {
@@ -420,6 +423,8 @@ impl SlipProblem {
             delta_mu1_a_over_px: 1.0 / px,
             center: tau0 * PI / px,
             delta_over_f: delta / f,
+            x1: x1.to_vec(),
+            f,
         };
         for v in [
             out.px_over_f_pz,
@@ -494,5 +499,58 @@ impl SlipProblem {
         let c = roots::find_root_brent(lo, hi, g, &mut conv)
             .map_err(|e| Error::not_converged("load control", format!("{e:?}")))?;
         Ok(LoadState::PartialSlip(self.solve(c, approximation)?))
+    }
+}
+
+impl SlipProblem {
+    /// the surface shear $\tau_{zx}$ along the surface in the soft approximation (where
+    /// $\tau_{zy} = 0$ and $\tau_{zx}$ is axisymmetric), over $fP_z/(\pi a^2)$, at the radii `rho`:
+    /// in the stick circle (44a),
+    /// $\tau_{zx}/\mu_1 = -\frac{1}{\sqrt{2\pi}}\big[\int_\rho^\gamma\frac{X_1'}{\sqrt{\tau^2-\rho^2}}
+    /// - 2f\int_\gamma^1\frac{\Phi_0'}{\sqrt{\tau^2-\rho^2}}\big]$, and in the annulus $f\tau_{zz}$
+    /// (44b), i.e. minus the pressure in these units. Zero outside the contact.
+    pub fn soft_shear_profile(&self, stick_ratio: f64, rho: &[f64]) -> Result<Vec<f64>> {
+        let sol = self.solve(stick_ratio, Approximation::Soft)?;
+        let n = sol.nodes;
+        let raw = self.level(stick_ratio, Approximation::Soft, n, 2 * n)?;
+        let gamma = stick_ratio;
+        let (hs, hw) = half_range_rule(n);
+        let shape = crate::tangential::shape::EvenLegendre::through(&hs, &hw, &raw.x1);
+        let pz = 4.0 * (PI / 2.0).sqrt() * self.normal.copson_integral();
+        let units = PI / (raw.f * pz);
+        let dphi = |t: f64| self.normal.dg.eval(t);
+        let q = 40 + n;
+        Ok(rho
+            .iter()
+            .map(|&r| {
+                if !(0.0..1.0).contains(&r) {
+                    return 0.0;
+                }
+                if r >= gamma {
+                    return -self.normal.pressure(r);
+                }
+                // tau = sqrt(r^2 + v^2) removes the inverse square roots
+                let v_c = (gamma * gamma - r * r).sqrt();
+                let (v, w) = crate::quadrature::gauss_legendre_on(q, 0.0, v_c);
+                let inner: f64 = v
+                    .iter()
+                    .zip(&w)
+                    .map(|(&v, &w)| {
+                        let t = (r * r + v * v).sqrt();
+                        w * (shape.eval(t / gamma).1 / gamma) / t
+                    })
+                    .sum();
+                let (v, w) = crate::quadrature::gauss_legendre_on(q, v_c, (1.0 - r * r).sqrt());
+                let outer: f64 = v
+                    .iter()
+                    .zip(&w)
+                    .map(|(&v, &w)| {
+                        let t = (r * r + v * v).sqrt();
+                        w * dphi(t) / t
+                    })
+                    .sum();
+                -(inner - 2.0 * raw.f * outer) / (2.0 * PI).sqrt() * units
+            })
+            .collect())
     }
 }
