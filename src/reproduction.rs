@@ -897,3 +897,219 @@ pub fn run_slip_table(name: &str) -> ExitCode {
         }
     }
 }
+
+/// the stick ratios of Fig. 7.
+pub const FIG7_STICK: [f64; 5] = [0.2, 0.4, 0.6, 0.8, 0.95];
+
+/// Fig. 7: surface shear with micro-slip (soft approximation) at $a/H = 5$ for the two pairs
+/// and a sweep of $c/a$, over $fP_z/(\pi a^2)$, with the friction bound (the pressure).
+pub fn figure7(out: &Path) -> Result<Vec<String>> {
+    let opts = SlipOptions::default();
+    let rho: Vec<f64> = (0..=99).map(|k| k as f64 / 100.0).collect();
+    let mut panels = Vec::new();
+    let mut columns: Vec<Vec<f64>> = vec![rho.clone()];
+    let mut header = vec!["rho".to_string()];
+    let mut findings = Vec::new();
+    let titles = [
+        "Fig. 7b: shear with micro-slip, a/H = 5, mu1/mu0 = 2, nu1 = 0.3, nu0 = 0.28",
+        "Fig. 7a: shear with micro-slip, a/H = 5, mu1/mu0 = 0, nu1 = 0.3",
+    ];
+    for (k, (_, m)) in figure_pairs().iter().enumerate() {
+        let p = SlipProblem::new(m, 5.0, &opts)?;
+        let mut curves = Vec::new();
+        let bound: Vec<f64> = rho.iter().map(|&r| p.normal().pressure(r)).collect();
+        for &c in &FIG7_STICK {
+            let v: Vec<f64> = p.soft_shear_profile(c, &rho)?.iter().map(|x| -x).collect();
+            let exceed = v.iter().zip(&bound).fold(0.0f64, |e, (a, b)| e.max(a - b));
+            findings.push(format!(
+                "mu1/mu0 = {}: c/a = {c}: centre shear {:.4} f p_mean; largest excess over the friction bound {exceed:.1e}",
+                m.mu_ratio, v[0]
+            ));
+            curves.push(Curve {
+                label: format!("c/a = {c}"),
+                points: rho.iter().copied().zip(v.iter().copied()).collect(),
+                dashed: false,
+            });
+            header.push(format!("shear_G{}_c{c}", m.mu_ratio));
+            columns.push(v);
+        }
+        curves.push(Curve {
+            label: "f x pressure (friction bound)".to_string(),
+            points: rho.iter().copied().zip(bound.iter().copied()).collect(),
+            dashed: true,
+        });
+        panels.push(Chart {
+            title: titles[k],
+            x_label: "r/a",
+            y_label: "-tau_zx / (f Pz / pi a^2)",
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+            curves,
+            markers: vec![],
+        });
+    }
+    panels.reverse();
+    write_panels(&out.join("fig7.svg"), &panels, 800, 560)?;
+    write_columns(&out.join("fig7.csv"), &header, &columns)?;
+    Ok(findings)
+}
+
+/// the a/H values of Fig. 8.
+pub const FIG8_A_OVER_H: [f64; 4] = [0.0, 1.0, 2.0, 5.0];
+
+/// Fig. 8: stick ratio $c/a$ and lateral-motion ratio $\Delta_c/\Delta_s$ against
+/// $P_x/(fP_z)$ (soft approximation), both pairs, several $a/H$. $\Delta_c/\Delta_s$ compares the
+/// displacement without slip with the displacement with slip **at the same tangential load**:
+/// $\Delta_c/\Delta_s = (C_x\mu_1 a/2)/(\Delta\mu_1 a/P_x)$.
+pub fn figure8(out: &Path) -> Result<Vec<String>> {
+    let opts = SlipOptions::default();
+    let stick: Vec<f64> = (1..=49).map(|k| 0.02 * k as f64).collect();
+    let mut panels = Vec::new();
+    let mut columns: Vec<Vec<f64>> = vec![stick.clone()];
+    let mut header = vec!["stick_ratio".to_string()];
+    let mut findings = Vec::new();
+    let titles = [
+        "Fig. 8b: mu1/mu0 = 2, nu1 = 0.3, nu0 = 0.28",
+        "Fig. 8a: mu1/mu0 = 0, nu1 = 0.3",
+    ];
+    for (k, (_, m)) in figure_pairs().iter().enumerate() {
+        let mut curves = Vec::new();
+        let mut px_at = Vec::new();
+        let mut ratio_at = Vec::new();
+        for (j, &lam) in FIG8_A_OVER_H.iter().enumerate() {
+            let p = SlipProblem::new(m, lam, &opts)?;
+            let half = solve_tangential(m, lam, &TangentialOptions::default())?.compliance / 2.0;
+            let mut px = Vec::new();
+            let mut ratio = Vec::new();
+            for &c in &stick {
+                let s = p.solve(c, Approximation::Soft)?;
+                px.push(s.px_over_f_pz);
+                ratio.push(half / s.delta_mu1_a_over_px);
+            }
+            let i5 = stick
+                .iter()
+                .position(|&c| (c - 0.5).abs() < 1e-9)
+                .unwrap_or(0);
+            px_at.push(px[i5]);
+            ratio_at.push(ratio[i5]);
+            curves.push(Curve {
+                label: format!("c/a, a/H = {lam}"),
+                points: px.iter().copied().zip(stick.iter().copied()).collect(),
+                dashed: j > 0,
+            });
+            curves.push(Curve {
+                label: format!("Dc/Ds, a/H = {lam}"),
+                points: px.iter().copied().zip(ratio.iter().copied()).collect(),
+                dashed: j > 0,
+            });
+            header.push(format!("px_over_f_pz_G{}_aH{lam}", m.mu_ratio));
+            header.push(format!("dc_over_ds_G{}_aH{lam}", m.mu_ratio));
+            columns.push(px);
+            columns.push(ratio);
+        }
+        let spread = px_at.iter().fold(0.0f64, |a, &b| a.max(b))
+            - px_at.iter().fold(1.0f64, |a, &b| a.min(b));
+        let r: Vec<String> = ratio_at.iter().map(|x| format!("{x:.4}")).collect();
+        let p: Vec<String> = px_at.iter().map(|x| format!("{x:.4}")).collect();
+        findings.push(format!(
+            "mu1/mu0 = {}: at c/a = 0.5, Px/(f Pz) over a/H = {:?}: {} (spread {spread:.4}); Dc/Ds: {}",
+            m.mu_ratio,
+            FIG8_A_OVER_H,
+            p.join(", "),
+            r.join(", ")
+        ));
+        panels.push(Chart {
+            title: titles[k],
+            x_label: "Px / (f Pz)",
+            y_label: "c/a and Dc/Ds",
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+            curves,
+            markers: vec![],
+        });
+    }
+    panels.reverse();
+    write_panels(&out.join("fig8.svg"), &panels, 800, 560)?;
+    write_columns(&out.join("fig8.csv"), &header, &columns)?;
+    Ok(findings)
+}
+
+/// `reproduce_all`: every table and figure, one summary line each (matched, flagged
+/// discrepancies, or failed) and the total time; false when anything failed.
+pub fn run_all() -> ExitCode {
+    let start = std::time::Instant::now();
+    let out = output_dir();
+    let mut ok = true;
+    let mut line = |name: &str, r: Result<(usize, usize, usize)>, t: f64| match r {
+        Ok((m, k, 0)) if k == 0 => {
+            println!("{name:<8} matched ({m} entries)                  {t:7.2} s")
+        }
+        Ok((m, k, 0)) => {
+            println!("{name:<8} {m} matched, {k} flagged discrepancies (REPORT.md)  {t:7.2} s")
+        }
+        Ok((m, k, x)) => {
+            ok = false;
+            println!("{name:<8} FAILED: {x} unexplained mismatches ({m} matched, {k} flagged)  {t:7.2} s")
+        }
+        Err(e) => {
+            ok = false;
+            println!("{name:<8} FAILED: {e}  {t:7.2} s")
+        }
+    };
+    let count = |e: &[Entry]| {
+        let m = e
+            .iter()
+            .filter(|x| x.verdict == crate::report::Verdict::Match)
+            .count();
+        let k = e
+            .iter()
+            .filter(|x| matches!(x.verdict, crate::report::Verdict::KnownDiscrepancy(_)))
+            .count();
+        let x = e
+            .iter()
+            .filter(|x| x.verdict == crate::report::Verdict::Mismatch)
+            .count();
+        (m, k, x)
+    };
+    for name in ["table1", "table2"] {
+        let t = std::time::Instant::now();
+        let r = normal_table(name, &NormalOptions::default()).map(|t| count(&t.entries));
+        line(name, r, t.elapsed().as_secs_f64());
+    }
+    let t = std::time::Instant::now();
+    let r = tangential_table(&TangentialOptions::default()).map(|t| count(&t.entries));
+    line("table3", r, t.elapsed().as_secs_f64());
+    for name in ["table4", "table5", "table6"] {
+        let t = std::time::Instant::now();
+        let r = slip_table(name, &SlipOptions::default()).map(|t| count(&t.entries));
+        line(name, r, t.elapsed().as_secs_f64());
+    }
+    type Job = fn(&Path) -> Result<Vec<String>>;
+    let figures: [(&str, Job); 7] = [
+        ("fig2", figure2),
+        ("fig3", figure3),
+        ("fig4", figure4),
+        ("fig5", figure5),
+        ("fig6", figure6),
+        ("fig7", figure7),
+        ("fig8", figure8),
+    ];
+    for (name, job) in figures {
+        let t = std::time::Instant::now();
+        let r = job(&out).map(|_| (1, 0, 0));
+        match r {
+            Ok(_) => println!(
+                "{name:<8} written ({} checked against the paper's text in REPORT.md)  {:7.2} s",
+                out.join(format!("{name}.svg")).display(),
+                t.elapsed().as_secs_f64()
+            ),
+            Err(e) => line(name, Err(e), t.elapsed().as_secs_f64()),
+        }
+    }
+    println!("total: {:.2} s", start.elapsed().as_secs_f64());
+    if ok {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    }
+}
