@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::materials::{check_non_negative, Materials};
-use crate::normal::{solve_normal, NormalOptions, NormalSolution};
+use crate::normal::{solve_normal, solve_normal_galerkin, NormalOptions, NormalSolution};
 use crate::slip::{Approximation, SlipOptions, SlipProblem};
 use crate::tangential::{solve_tangential, TangentialOptions};
 
@@ -62,6 +62,10 @@ pub struct CoefficientsArgs {
     /// the micro-slip approximation: soft (B, default) or stiff (A).
     #[arg(long = "approx", default_value = "soft")]
     pub approx: String,
+    /// discretisation of the normal problem: nystrom (default) or galerkin (Chebyshev-Galerkin).
+    /// The tangential and slip problems are solved by Nystrom in either case.
+    #[arg(long, default_value = "nystrom")]
+    pub method: String,
     /// print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -87,8 +91,10 @@ pub struct NormalJson {
     pub error_estimate: f64,
     /// $r/a$ of the peak pressure.
     pub peak_location: f64,
-    /// Nystrom nodes used.
+    /// Nystrom nodes or Chebyshev terms used.
     pub nodes: usize,
+    /// `nystrom` or `galerkin`.
+    pub method: String,
 }
 
 /// the JSON answer of `coefficients`.
@@ -191,7 +197,17 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
         tolerance,
         ..NormalOptions::default()
     };
-    let s = solve_normal(&materials, a_over_h, &options)?;
+    let s = match args.method.trim().to_ascii_lowercase().as_str() {
+        "nystrom" => solve_normal(&materials, a_over_h, &options)?,
+        "galerkin" => solve_normal_galerkin(&materials, a_over_h, &options)?,
+        _ => {
+            return Err(Error::invalid(
+                "--method",
+                format!("'{}'", args.method),
+                "nystrom or galerkin",
+            ))
+        }
+    };
     for (n, v) in [("C1", s.c1), ("C2", s.c2), ("C3", s.c3)] {
         finite_check(n, v)?;
     }
@@ -256,6 +272,7 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 error_estimate: s.error_estimate,
                 peak_location: s.peak_location,
                 nodes: s.nodes,
+                method: args.method.trim().to_ascii_lowercase(),
             },
             tangential: t.as_ref().map(|t| TangentialJson {
                 compliance: t.compliance,

@@ -284,3 +284,55 @@ fn stick_ratio_adds_the_slip_member_and_bad_values_are_refused() {
         );
     }
 }
+
+#[test]
+fn galerkin_method_gives_the_same_coefficients() {
+    let args = [
+        "coefficients",
+        "--mu-ratio",
+        "7",
+        "--nu1",
+        "0.45",
+        "--nu0",
+        "0.2",
+        "--a-over-h",
+        "3.3",
+        "--json",
+    ];
+    let (_, a, _) = run(&args);
+    let mut g = args.to_vec();
+    g.extend_from_slice(&["--method", "galerkin"]);
+    let (code, b, err) = run(&g);
+    assert_eq!(code, 0, "{err}");
+    let (a, b): (serde_json::Value, serde_json::Value) = (
+        serde_json::from_str(&a).unwrap(),
+        serde_json::from_str(&b).unwrap(),
+    );
+    assert_eq!(b["normal"]["method"], "galerkin");
+    for k in ["c1", "c2", "c3"] {
+        let (x, y) = (
+            a["normal"][k].as_f64().unwrap(),
+            b["normal"][k].as_f64().unwrap(),
+        );
+        assert!(
+            (x - y).abs() < 1e-9 * x.abs(),
+            "{k}: nystrom {x} galerkin {y}"
+        );
+    }
+    let (code, _, err) = run(&[
+        "coefficients",
+        "--mu-ratio",
+        "0",
+        "--nu1",
+        "0.3",
+        "--a-over-h",
+        "1",
+        "--method",
+        "fem",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("--method") && err.contains("nystrom or galerkin"),
+        "{err}"
+    );
+}

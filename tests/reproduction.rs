@@ -6,7 +6,8 @@
 use coated_contact::normal::{solve_normal, NormalOptions};
 use coated_contact::reference::paper;
 use coated_contact::report::Verdict;
-use coated_contact::reproduction::{normal_table, table_materials, tangential_table};
+use coated_contact::reproduction::{normal_table, slip_table, table_materials, tangential_table};
+use coated_contact::slip::SlipOptions;
 use coated_contact::tangential::TangentialOptions;
 
 #[test]
@@ -92,4 +93,35 @@ fn table3_has_no_unexplained_mismatch() {
         known, recorded,
         "every recorded discrepancy must still be one"
     );
+}
+
+#[test]
+fn tables_4_to_6_have_no_unexplained_mismatch() {
+    let p = paper();
+    for name in ["table4", "table5", "table6"] {
+        let t = slip_table(name, &SlipOptions::default()).unwrap();
+        let mut known = 0;
+        for e in &t.entries {
+            assert_ne!(
+                e.verdict,
+                Verdict::Mismatch,
+                "{name} {} {}: {}",
+                e.row,
+                e.column,
+                e.computed
+            );
+            if matches!(e.verdict, Verdict::KnownDiscrepancy(_)) {
+                known += 1;
+            }
+        }
+        let recorded = p
+            .known_discrepancies
+            .iter()
+            .filter(|d| d.table == name)
+            .count();
+        assert_eq!(
+            known, recorded,
+            "{name}: every recorded discrepancy must still be one"
+        );
+    }
 }
