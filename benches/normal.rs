@@ -6,7 +6,7 @@ use std::hint::black_box;
 use coated_contact::kernels::LayeredBody;
 use coated_contact::normal::{solve_normal, NormalOptions};
 use coated_contact::reproduction::normal_table;
-use coated_contact::transform::CosineTransform;
+use coated_contact::transform::{cache, CosineTransform};
 use coated_contact::Materials;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
@@ -23,7 +23,19 @@ fn transform(c: &mut Criterion) {
 
 fn one_solve(c: &mut Criterion) {
     let m = Materials::new(2.0, 0.3, 0.28).unwrap();
-    let mut g = c.benchmark_group("normal_solve");
+    // cold: the kernel transform is rebuilt every time (the cost of a first solve)
+    let mut g = c.benchmark_group("normal_solve_cold");
+    for lam in [0.2, 1.0, 5.0, 20.0] {
+        g.bench_with_input(BenchmarkId::from_parameter(lam), &lam, |b, &lam| {
+            b.iter(|| {
+                cache::clear();
+                solve_normal(&m, black_box(lam), &NormalOptions::default()).unwrap()
+            })
+        });
+    }
+    g.finish();
+    // warm: the transform of the pair is cached (the cost of every further a/H)
+    let mut g = c.benchmark_group("normal_solve_warm");
     for lam in [0.2, 1.0, 5.0, 20.0] {
         g.bench_with_input(BenchmarkId::from_parameter(lam), &lam, |b, &lam| {
             b.iter(|| solve_normal(&m, black_box(lam), &NormalOptions::default()).unwrap())
@@ -35,6 +47,7 @@ fn one_solve(c: &mut Criterion) {
 fn tables(c: &mut Criterion) {
     c.bench_function("tables_1_and_2", |b| {
         b.iter(|| {
+            cache::clear();
             let o = NormalOptions::default();
             black_box(normal_table("table1", &o).unwrap());
             black_box(normal_table("table2", &o).unwrap());

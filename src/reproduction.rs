@@ -67,9 +67,25 @@ pub fn normal_table(name: &str, options: &NormalOptions) -> Result<NormalTable> 
     let materials = table_materials(table)?;
     let mut solutions = Vec::new();
     let mut entries = Vec::new();
-    for row in &table.rows {
-        let lam = row.a_over_h.unwrap_or(0.0);
-        let s = solve_normal(&materials, lam, options)?;
+    // the largest a/H first: its kernel transform covers every other row (transform cache)
+    let mut solved: Vec<Option<NormalSolution>> = vec![None; table.rows.len()];
+    let mut order: Vec<usize> = (0..table.rows.len()).collect();
+    order.sort_by(|&i, &j| {
+        let (a, b) = (
+            table.rows[i].a_over_h.unwrap_or(0.0),
+            table.rows[j].a_over_h.unwrap_or(0.0),
+        );
+        b.total_cmp(&a)
+    });
+    for i in order {
+        solved[i] = Some(solve_normal(
+            &materials,
+            table.rows[i].a_over_h.unwrap_or(0.0),
+            options,
+        )?);
+    }
+    for (row, s) in table.rows.iter().zip(solved) {
+        let s = s.expect("solved above");
         let key = row_key(row);
         for (col, v) in [("c1", s.c1), ("c2", s.c2), ("c3", s.c3)] {
             entries.push(judge(
@@ -495,6 +511,15 @@ pub fn tangential_table(options: &TangentialOptions) -> Result<TangentialTable> 
         crate::Error::invalid("table", "table3", "present in reference/paper.json")
     })?;
     let cases = table_cases(table)?;
+    // warm the transform cache with the largest a/H of each case first
+    let lam_max = table
+        .rows
+        .iter()
+        .filter_map(|r| r.a_over_h)
+        .fold(0.0, f64::max);
+    for (_, m) in &cases {
+        solve_tangential(m, lam_max, options)?;
+    }
     let mut solutions = vec![Vec::new(); cases.len()];
     let mut entries = Vec::new();
     for row in &table.rows {

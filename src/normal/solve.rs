@@ -164,12 +164,11 @@ fn solve_level(lambda: f64, transform: Option<&CosineTransform>, n: usize) -> Re
         .collect();
     let g = ChebSeries::from_lobatto_values(0.0, 1.0, &gv);
     let dg = ChebSeries::from_lobatto_values(0.0, 1.0, &dgv);
-    let (peak, c3) = peak_pressure(&dg, integral_g);
     Ok(Level {
         c1,
         c2: PI / (4.0 * integral_g),
-        c3,
-        peak,
+        c3: f64::NAN,
+        peak: f64::NAN,
         g,
         dg,
         integral_g,
@@ -178,7 +177,18 @@ fn solve_level(lambda: f64, transform: Option<&CosineTransform>, n: usize) -> Re
 
 /// the maximum of the pressure over $0 \le \rho < 1$.
 pub(crate) fn peak_pressure(dg: &ChebSeries, integral_g: f64) -> (f64, f64) {
-    maximize(|r| pressure_from(dg, integral_g, r), 0.0, 1.0 - 1e-9, 33)
+    let p = |r: f64| pressure_from(dg, integral_g, r);
+    // the pressure is even in rho, so rho = 0 is stationary; when it beats the whole grid
+    // and a point close by, it is the maximum
+    let m = 33;
+    let centre = p(0.0);
+    let grid_max = (1..m)
+        .map(|k| p(k as f64 / m as f64))
+        .fold(f64::NEG_INFINITY, f64::max);
+    if centre >= grid_max && centre >= p(1e-3) {
+        return (0.0, centre);
+    }
+    maximize(p, 0.0, 1.0 - 1e-9, m)
 }
 
 /// the kernel transform of a case: $F$ of $K_N$ on $[0, 2\lambda]$; `None` when the kernel
@@ -191,11 +201,14 @@ pub(crate) fn normal_transform(
     if lambda == 0.0 || body.materials().is_homogeneous() {
         None
     } else {
-        Some(Arc::new(CosineTransform::with_rule(
-            |b| body.normal(b),
+        let m = body.materials();
+        let key = crate::transform::cache::key(0, m.mu_ratio, m.nu1, m.nu0, rule);
+        let b = *body;
+        Some(crate::transform::cache::get_or_build(
+            key,
             2.0 * lambda,
-            rule,
-        )))
+            move |x| CosineTransform::with_rule(move |beta| b.normal(beta), x, rule),
+        ))
     }
 }
 
@@ -225,11 +238,18 @@ pub fn solve_normal(
                 ),
             ));
         }
-        let fine = solve_level(a_over_h, t, fine_n)?;
+        let mut fine = solve_level(a_over_h, t, fine_n)?;
         let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(f64::MIN_POSITIVE);
-        let est = rel(coarse.c1, fine.c1)
-            .max(rel(coarse.c2, fine.c2))
-            .max(rel(coarse.c3, fine.c3));
+        let mut est = rel(coarse.c1, fine.c1).max(rel(coarse.c2, fine.c2));
+        // the peak search (the costly part) only once C1 and C2 have converged: C3 of the
+        // fine level against the coarse pressure at the same radius
+        if est <= options.tolerance {
+            let (peak, c3) = peak_pressure(&fine.dg, fine.integral_g);
+            fine.peak = peak;
+            fine.c3 = c3;
+            let coarse_there = pressure_from(&coarse.dg, coarse.integral_g, peak);
+            est = est.max(rel(coarse_there, c3));
+        }
         if est <= options.tolerance {
             return Ok(NormalSolution {
                 materials: *materials,

@@ -3,7 +3,9 @@
 
 use crate::kernels::LayeredBody;
 use crate::quadrature::gauss_legendre;
-use crate::transform::{BetaRule, CosineTransform};
+use std::sync::Arc;
+
+use crate::transform::{cache, BetaRule, CosineTransform};
 
 /// a pair of kernel values, for $K_L$ and for $K_T$.
 pub type Pair = (f64, f64);
@@ -11,8 +13,8 @@ pub type Pair = (f64, f64);
 /// the transforms $F_{K_L}$, $F_{K_T}$ on $[0, 2\lambda]$ and the kernels built from them.
 #[derive(Debug, Clone)]
 pub struct TangentialKernels {
-    fl: CosineTransform,
-    ft: CosineTransform,
+    fl: Arc<CosineTransform>,
+    ft: Arc<CosineTransform>,
     gauss: (Vec<f64>, Vec<f64>),
 }
 
@@ -23,13 +25,15 @@ impl TangentialKernels {
     /// tabulates the two transforms for $|x| \le 2\lambda$.
     pub fn new(body: &LayeredBody, lambda: f64, rule: BetaRule) -> Self {
         let b = *body;
+        let m = body.materials();
+        let key = |tag| cache::key(tag, m.mu_ratio, m.nu1, m.nu0, rule);
         TangentialKernels {
-            fl: CosineTransform::with_rule(
-                move |x| b.tangential_longitudinal(x),
-                2.0 * lambda,
-                rule,
-            ),
-            ft: CosineTransform::with_rule(move |x| b.tangential_transverse(x), 2.0 * lambda, rule),
+            fl: cache::get_or_build(key(1), 2.0 * lambda, move |x| {
+                CosineTransform::with_rule(move |beta| b.tangential_longitudinal(beta), x, rule)
+            }),
+            ft: cache::get_or_build(key(2), 2.0 * lambda, move |x| {
+                CosineTransform::with_rule(move |beta| b.tangential_transverse(beta), x, rule)
+            }),
             gauss: gauss_legendre(10),
         }
     }

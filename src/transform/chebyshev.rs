@@ -26,12 +26,16 @@ impl ChebSeries {
     pub fn from_lobatto_values(a: f64, b: f64, values: &[f64]) -> Self {
         let n = values.len() - 1;
         let nf = n as f64;
+        // cos(pi j k / n) depends on j k mod 2n only: one table of 2n cosines
+        let table: Vec<f64> = (0..2 * n.max(1))
+            .map(|m| (std::f64::consts::PI * m as f64 / nf).cos())
+            .collect();
         let coeffs = (0..=n)
             .map(|k| {
                 let mut s = 0.0;
                 for (j, &v) in values.iter().enumerate() {
                     let half = if j == 0 || j == n { 0.5 } else { 1.0 };
-                    s += half * v * (std::f64::consts::PI * (j * k) as f64 / nf).cos();
+                    s += half * v * table[(j * k) % (2 * n.max(1))];
                 }
                 let half = if k == 0 || k == n { 0.5 } else { 1.0 };
                 2.0 * half * s / nf

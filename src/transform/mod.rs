@@ -268,3 +268,60 @@ pub fn direct(kernel: impl Fn(f64) -> f64, x: f64, tol: f64) -> (f64, f64) {
     }
     (sum, err)
 }
+
+/// a process-wide cache of transforms. $F$ depends on the materials and the kernel only, not
+/// on $a/H$, which just sets the range $2a/H$ that is needed: a table of one material pair
+/// builds the transform once (for its largest $a/H$) and every other row reuses it.
+pub mod cache {
+    use super::{BetaRule, CosineTransform};
+    use std::sync::{Arc, Mutex, OnceLock};
+
+    /// which kernel of a material pair: a small tag plus the material numbers, bit for bit.
+    pub type Key = (u8, [u64; 3], usize, u64);
+
+    const CAPACITY: usize = 24;
+
+    fn store() -> &'static Mutex<Vec<(Key, Arc<CosineTransform>)>> {
+        static S: OnceLock<Mutex<Vec<(Key, Arc<CosineTransform>)>>> = OnceLock::new();
+        S.get_or_init(|| Mutex::new(Vec::new()))
+    }
+
+    /// the key of kernel `tag` of a pair $(\Gamma, \nu_1, \nu_0)$ under `rule`.
+    pub fn key(tag: u8, mu_ratio: f64, nu1: f64, nu0: f64, rule: BetaRule) -> Key {
+        (
+            tag,
+            [mu_ratio.to_bits(), nu1.to_bits(), nu0.to_bits()],
+            rule.gauss_points,
+            rule.panel_phase.to_bits(),
+        )
+    }
+
+    /// empties the cache (benchmarks use it to measure cold solves).
+    pub fn clear() {
+        if let Ok(mut s) = store().lock() {
+            s.clear();
+        }
+    }
+
+    /// a cached transform covering $[0, x_{\max}]$, built by `build(x_max)` when none does.
+    pub fn get_or_build(
+        key: Key,
+        x_max: f64,
+        build: impl FnOnce(f64) -> CosineTransform,
+    ) -> Arc<CosineTransform> {
+        if let Ok(s) = store().lock() {
+            if let Some((_, t)) = s.iter().find(|(k, t)| *k == key && t.x_max() >= x_max) {
+                return t.clone();
+            }
+        }
+        let t = Arc::new(build(x_max));
+        if let Ok(mut s) = store().lock() {
+            s.retain(|(k, old)| !(*k == key && old.x_max() <= t.x_max()));
+            if s.len() >= CAPACITY {
+                s.remove(0);
+            }
+            s.push((key, t.clone()));
+        }
+        t
+    }
+}
