@@ -31,6 +31,41 @@ pub struct Cli {
 pub enum Command {
     /// the dimensionless coefficients C1, C2, C3 of one case.
     Coefficients(CoefficientsArgs),
+    /// solve a scene file (TOML, SI units) and print its report.
+    Solve(SolveArgs),
+}
+
+/// arguments of `solve`.
+#[derive(Debug, clap::Args)]
+pub struct SolveArgs {
+    /// the scene file (TOML).
+    pub scene: std::path::PathBuf,
+    /// print one JSON object instead of the report.
+    #[arg(long)]
+    pub json: bool,
+    /// folder for the stress figures the scene asks for (default: next to the scene).
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+}
+
+/// runs `solve`, returning the text to print.
+pub fn solve(args: &SolveArgs) -> Result<String> {
+    let (scene, r) = crate::scene::run_file(&args.scene, args.out.as_deref())?;
+    if args.json {
+        Ok(serde_json::to_string_pretty(&r).expect("serialisable"))
+    } else {
+        Ok(crate::scene::report(&scene, &r))
+    }
+}
+
+/// the embedded default scene, solved and reported.
+pub fn default_run() -> Result<String> {
+    let scene = crate::scene::parse_scene(crate::scene::DEFAULT_SCENE)?;
+    let r = crate::scene::solve_scene(&scene, std::path::Path::new("."), "default")?;
+    Ok(format!(
+        "default scene (examples/hard_coating_steel.toml; run `coated-contact solve FILE` for your own)\n\n{}",
+        crate::scene::report(&scene, &r)
+    ))
 }
 
 /// arguments of `coefficients`; numbers are parsed here so that a bad value is reported with

@@ -38,6 +38,7 @@ pub mod reproduction;
 pub mod scene;
 pub mod slip;
 pub mod tangential;
+pub mod trace;
 pub mod transform;
 
 pub use error::{Error, Result};

@@ -1,12 +1,11 @@
 //! the `coated-contact` command: `coated-contact` alone solves the embedded default case;
-//! `coated-contact coefficients ...` answers a dimensionless query (see `--help`).
+//! `coated-contact coefficients ...` answers a dimensionless query, `coated-contact solve
+//! SCENE.toml` a physical one (see `--help`).
 
 use std::process::ExitCode;
 
 use clap::Parser;
-use coated_contact::cli::{coefficients, Cli, Command};
-use coated_contact::normal::NormalOptions;
-use coated_contact::scene::{default_scene, report};
+use coated_contact::cli::{coefficients, default_run, solve, Cli, Command};
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -22,12 +21,8 @@ fn main() -> ExitCode {
     };
     let out = match &cli.command {
         Some(Command::Coefficients(args)) => coefficients(args),
-        None => {
-            let scene = default_scene();
-            scene
-                .solve(&NormalOptions::default())
-                .map(|r| report(&scene, &r))
-        }
+        Some(Command::Solve(args)) => solve(args),
+        None => default_run(),
     };
     match out {
         Ok(text) => {

@@ -189,7 +189,9 @@ fn default_run_prints_a_physical_report() {
         "contact radius",
         "relative approach",
         "peak pressure",
-        "C1 =",
+        "C1, C2, C3",
+        "plan",
+        "stick radius",
     ] {
         assert!(out.contains(k), "missing {k}: {out}");
     }
@@ -335,4 +337,39 @@ fn galerkin_method_gives_the_same_coefficients() {
         err.contains("--method") && err.contains("nystrom or galerkin"),
         "{err}"
     );
+}
+
+#[test]
+fn solve_prints_the_public_json_keys_and_refuses_a_bad_file() {
+    let scene = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/hard_coating_steel.toml"
+    );
+    let (code, out, err) = run(&["solve", scene, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for k in [
+        "contact_radius",
+        "approach",
+        "peak_pressure",
+        "tangential_compliance",
+        "stick_radius",
+        "tangential_displacement",
+        "plan",
+    ] {
+        assert!(!v[k].is_null(), "missing {k}");
+    }
+    assert!(v["plan"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|p| p["effect"].as_str().unwrap().contains("micro-slip")));
+    let bad = std::env::temp_dir().join("coated-contact-bad-scene.toml");
+    std::fs::write(&bad, "[bodies]\nsphere_radius = -1\n").unwrap();
+    let (code, _, err) = run(&["solve", bad.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("error:") && !err.contains("panicked"), "{err}");
+    let (code, _, err) = run(&["solve", "/nonexistent/scene.toml"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("scene file"), "{err}");
 }

@@ -275,6 +275,7 @@ pub fn solve_normal_galerkin(
     a_over_h: f64,
     options: &NormalOptions,
 ) -> Result<NormalSolution> {
+    crate::trace::bump(|c| c.normal += 1);
     check_non_negative("a_over_h", a_over_h)?;
     let body = LayeredBody::new(materials);
     let transform = normal_transform(&body, a_over_h, options.beta_rule);

@@ -220,6 +220,7 @@ pub fn solve_normal(
     options: &NormalOptions,
 ) -> Result<NormalSolution> {
     check_non_negative("a_over_h", a_over_h)?;
+    crate::trace::bump(|c| c.normal += 1);
     let body = LayeredBody::new(materials);
     let transform = normal_transform(&body, a_over_h, options.beta_rule);
     let t = transform.as_deref();

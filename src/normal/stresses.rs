@@ -90,6 +90,7 @@ impl NormalSolution {
     /// interface stresses at the radii `rho` ($r/a$), over the mean pressure; zero when
     /// $\lambda = 0$ (the interface is infinitely deep).
     pub fn interface_stresses(&self, rho: &[f64]) -> Vec<InterfaceStress> {
+        crate::trace::bump(|c| c.stresses += 1);
         if self.a_over_h == 0.0 {
             return rho
                 .iter()

@@ -148,6 +148,7 @@ impl SlipProblem {
 
     /// solves for the stick ratio $\gamma = c/a \in (0, 1)$.
     pub fn solve(&self, stick_ratio: f64, approximation: Approximation) -> Result<SlipSolution> {
+        crate::trace::bump(|c| c.slip += 1);
         if !(stick_ratio.is_finite() && stick_ratio > 0.0 && stick_ratio < 1.0) {
             return Err(Error::invalid(
                 "stick_ratio",

@@ -171,6 +171,7 @@ pub fn solve_tangential(
     options: &TangentialOptions,
 ) -> Result<TangentialSolution> {
     check_non_negative("a_over_h", a_over_h)?;
+    crate::trace::bump(|c| c.tangential += 1);
     let body = LayeredBody::new(materials);
     let kernels = if a_over_h == 0.0 || materials.is_homogeneous() {
         None

@@ -75,6 +75,7 @@ impl TangentialSolution {
 
     /// surface shear components at the radii `rho` (each in $[0, 1)$).
     pub fn surface_shear(&self, rho: &[f64]) -> Vec<SurfaceShear> {
+        crate::trace::bump(|c| c.stresses += 1);
         let eps = self.materials.nu1 / (2.0 - self.materials.nu1);
         let ix = self.integral_x();
         let (x1, _) = self.x_shape.eval(1.0);
@@ -156,6 +157,7 @@ impl TangentialSolution {
 
     /// interface stresses at the radii `rho`; zero when $\lambda = 0$.
     pub fn interface_stresses(&self, rho: &[f64]) -> Vec<TangentialInterfaceStress> {
+        crate::trace::bump(|c| c.stresses += 1);
         if self.a_over_h == 0.0 {
             return rho
                 .iter()

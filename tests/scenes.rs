@@ -1,0 +1,246 @@
+//! scenes in SI units: the example files run, the plan and the trace show that only what is
+//! called for runs, closed forms serve homogeneous pairs, load control is consistent with the
+//! coefficients, gross sliding is reported, and bad files are refused cleanly.
+
+use std::path::Path;
+
+use coated_contact::scene::{parse_scene, run_file, solve_scene, Scene};
+use coated_contact::trace::counts;
+use proptest::prelude::*;
+
+fn scene(text: &str) -> Scene {
+    parse_scene(text).unwrap_or_else(|e| panic!("{e}"))
+}
+
+const LAYERED: &str = r#"
+[bodies]
+sphere_radius = 0.01
+[coating]
+thickness = 20e-6
+youngs_modulus = 150e9
+poisson_ratio = 0.25
+[substrate]
+youngs_modulus = 210e9
+poisson_ratio = 0.3
+[load]
+normal = 50.0
+"#;
+
+fn tmp() -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("coated-contact-scenes-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn every_example_scene_runs() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let mut n = 0;
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().and_then(|x| x.to_str()) == Some("toml") {
+            let out = tmp();
+            let (_, r) =
+                run_file(&p, Some(&out)).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+            assert!(r.contact_radius > 0.0 && r.peak_pressure > 0.0 && r.approach > 0.0);
+            assert!(r.error_estimate < 1e-8);
+            for f in &r.files {
+                assert!(Path::new(f).exists(), "{f}");
+            }
+            n += 1;
+        }
+    }
+    assert!(n >= 3, "examples/ holds at least three scenes");
+}
+
+#[test]
+fn a_normal_only_scene_solves_no_tangential_equation() {
+    let s = scene(LAYERED);
+    let before = counts();
+    let r = solve_scene(&s, &tmp(), "t").unwrap();
+    let after = counts();
+    assert_eq!(r.plan.len(), 1, "{:?}", r.plan);
+    assert_eq!(after.tangential, before.tangential);
+    assert_eq!(after.slip, before.slip);
+    assert_eq!(after.stresses, before.stresses);
+    assert!(after.normal > before.normal);
+    assert!(r.tangential_compliance.is_none() && r.stick_radius.is_none() && r.files.is_empty());
+    // load control agrees with the coefficient relation a/R = C2 [2(1-nu1) Pz/(pi a^2 mu1)]
+    let (a, rr) = (r.contact_radius, 0.005);
+    let mu1 = 150e9 / 2.5;
+    let rhs = r.coefficients[1] * 2.0 * 0.75 * 50.0 / (std::f64::consts::PI * a * a * mu1);
+    assert!((a / rr - rhs).abs() < 1e-10 * rhs, "{} vs {rhs}", a / rr);
+}
+
+#[test]
+fn homogeneous_pairs_use_the_closed_forms_and_agree_with_a_nearly_homogeneous_coating() {
+    let homo = LAYERED.replace(
+        "youngs_modulus = 150e9\npoisson_ratio = 0.25",
+        "youngs_modulus = 210e9\npoisson_ratio = 0.3",
+    ) + "tangential = 10.0\nfriction = 0.4\n";
+    let s = scene(&homo);
+    let before = counts();
+    let r = solve_scene(&s, &tmp(), "h").unwrap();
+    let after = counts();
+    assert!(
+        r.plan.iter().all(|p| p.method.contains("closed form")),
+        "{:?}",
+        r.plan
+    );
+    assert_eq!(
+        (after.normal, after.tangential, after.slip),
+        (before.normal, before.tangential, before.slip)
+    );
+    // the same pair through the layered machinery, coating modulus off by one part in 1e6
+    let near = homo.replace(
+        "youngs_modulus = 210e9\npoisson_ratio = 0.3\n[substrate]",
+        "youngs_modulus = 210.00021e9\npoisson_ratio = 0.3\n[substrate]",
+    );
+    let n = solve_scene(&scene(&near), &tmp(), "n").unwrap();
+    assert!(n.plan[0].method.contains("layered"));
+    for (x, y, what) in [
+        (r.contact_radius, n.contact_radius, "contact radius"),
+        (r.approach, n.approach, "approach"),
+        (r.peak_pressure, n.peak_pressure, "peak pressure"),
+        (
+            r.tangential_compliance.unwrap(),
+            n.tangential_compliance.unwrap(),
+            "compliance",
+        ),
+        (
+            r.stick_radius.unwrap(),
+            n.stick_radius.unwrap(),
+            "stick radius",
+        ),
+        (
+            r.tangential_displacement.unwrap(),
+            n.tangential_displacement.unwrap(),
+            "displacement",
+        ),
+    ] {
+        assert!(
+            (x - y).abs() < 1e-5 * x,
+            "{what}: closed {x:e} layered {y:e}"
+        );
+    }
+}
+
+#[test]
+fn gross_sliding_is_reported_instead_of_numbers() {
+    let s = scene(&(LAYERED.to_string() + "tangential = 20.0\nfriction = 0.3\n"));
+    let r = solve_scene(&s, &tmp(), "g").unwrap();
+    assert_eq!(r.gross_sliding, Some(true));
+    assert!(r.stick_radius.is_none() && r.tangential_displacement.is_none());
+    assert!(r.tangential_compliance.unwrap() > 0.0);
+}
+
+#[test]
+fn outputs_are_computed_only_when_asked_and_written_as_svg() {
+    let text = LAYERED.to_string() + "tangential = 5.0\n[output]\ninterface_stresses = true\n";
+    let before = counts();
+    let r = solve_scene(&scene(&text), &tmp(), "o").unwrap();
+    assert!(counts().stresses > before.stresses);
+    assert!(r.plan.iter().any(|p| p.effect == "interface stresses"));
+    assert!(!r.plan.iter().any(|p| p.effect == "surface stresses"));
+    assert!(r.files.iter().any(|f| f.ends_with("o_interface.svg")));
+    assert!(!r.files.iter().any(|f| f.contains("surface")));
+}
+
+#[test]
+fn bad_scenes_are_refused_with_the_key_value_and_range() {
+    let cases: Vec<(String, &str)> = vec![
+        (
+            LAYERED.replace("normal = 50.0", "normal = -5.0"),
+            "load.normal",
+        ),
+        (
+            LAYERED.replace("poisson_ratio = 0.25", "poisson_ratio = 0.5"),
+            "coating.poisson_ratio",
+        ),
+        (
+            LAYERED.replace("thickness = 20e-6", "thickness = nan"),
+            "coating.thickness",
+        ),
+        (
+            LAYERED.replace("sphere_radius = 0.01", "sphere_radius = 0.01\ncolour = 3"),
+            "colour",
+        ),
+        (
+            LAYERED.replace("[bodies]\nsphere_radius = 0.01", "[bodies]"),
+            "sphere_radius",
+        ),
+        (
+            LAYERED.replace(
+                "youngs_modulus = 150e9",
+                "youngs_modulus = 150e9\nshear_modulus = 60e9",
+            ),
+            "coating.youngs_modulus",
+        ),
+        (
+            LAYERED.replace("normal = 50.0", "normal = 50.0\nfriction = 0.3"),
+            "load.friction",
+        ),
+        (
+            LAYERED.replace("[substrate]", "[substrate]\nrigid = true"),
+            "substrate",
+        ),
+        (
+            LAYERED.to_string() + "tangential = 1.0\nfriction = 0.3\napproximation = \"medium\"\n",
+            "load.approximation",
+        ),
+        ("[bodies\nsphere_radius = 1".to_string(), "scene"),
+        (
+            LAYERED.replace("normal = 50.0", "normal = \"fifty\""),
+            "normal",
+        ),
+    ];
+    for (text, key) in cases {
+        let e = parse_scene(&text).map(|_| ()).unwrap_err().to_string();
+        assert!(e.contains(key) && e.contains("expected"), "{key}: {e}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10))]
+    #[test]
+    fn random_valid_scenes_give_finite_converged_results(
+        thickness in 5e-6f64..200e-6,
+        e1 in 1e9f64..600e9,
+        nu1 in 0.0f64..0.45,
+        e0 in 50e9f64..400e9,
+        rigid in any::<bool>(),
+        load in 1.0f64..200.0,
+        tangential in prop::option::of(0.0f64..0.2),
+    ) {
+        let sub = if rigid { "rigid = true".to_string() } else { format!("youngs_modulus = {e0:e}\npoisson_ratio = 0.3") };
+        let mut text = format!(
+            "[bodies]\nsphere_radius = 0.01\n[coating]\nthickness = {thickness:e}\nyoungs_modulus = {e1:e}\npoisson_ratio = {nu1}\n[substrate]\n{sub}\n[load]\nnormal = {load}\n"
+        );
+        if let Some(t) = tangential {
+            text.push_str(&format!("tangential = {}\nfriction = 0.3\n", t * load));
+        }
+        let s = parse_scene(&text).unwrap();
+        match solve_scene(&s, &std::env::temp_dir(), "p") {
+            Ok(r) => {
+                prop_assert!(r.contact_radius.is_finite() && r.contact_radius > 0.0);
+                prop_assert!(r.peak_pressure.is_finite() && r.approach.is_finite());
+                prop_assert!(r.error_estimate < 1e-8);
+                if tangential.is_some() {
+                    prop_assert!(r.tangential_compliance.unwrap().is_finite());
+                }
+            }
+            // a case beyond the solver's reach must say so, never return numbers
+            Err(e) => prop_assert!(e.to_string().contains("did not converge"), "{}", e),
+        }
+    }
+
+    #[test]
+    fn random_invalid_values_are_refused(v in prop_oneof![Just(f64::NAN), Just(-1.0), Just(f64::INFINITY), -1e9f64..0.0]) {
+        for key in ["sphere_radius = 0.01", "thickness = 20e-6", "normal = 50.0"] {
+            let name = key.split(' ').next().unwrap();
+            let text = LAYERED.replace(key, &format!("{name} = {v:?}").replace("NaN", "nan").replace("inf", "inf"));
+            let r = parse_scene(&text);
+            prop_assert!(r.is_err(), "{} accepted", text);
+        }
+    }
+}
