@@ -31,7 +31,7 @@ impl Default for TangentialOptions {
         TangentialOptions {
             tolerance: 1e-10,
             n_start: 8,
-            n_max: 1024,
+            n_max: 2048,
             beta_rule: BetaRule::default(),
         }
     }
@@ -179,7 +179,8 @@ pub fn solve_tangential(
         Some(TangentialKernels::new(&body, a_over_h, options.beta_rule))
     };
     let nu = materials.nu1;
-    let mut n = options.n_start.max((3.0 * a_over_h).ceil() as usize).max(2);
+    // the coupled kernels need about 8 lambda half-range nodes for 10 digits: start at half
+    let mut n = options.n_start.max((4.0 * a_over_h).ceil() as usize).max(2);
     let mut coarse = solve_level(nu, a_over_h, kernels.as_ref(), n)?;
     loop {
         let fine_n = 2 * n;
