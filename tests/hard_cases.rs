@@ -23,14 +23,20 @@ fn very_thin_layers_on_a_rigid_base_follow_the_thin_layer_asymptotics() {
     let (b1, b3) = dev(100.0);
     for (x, y) in [(a1, b1), (a3, b3)] {
         let ratio = y / x;
-        assert!((ratio - 0.4).abs() < 0.04, "deviation ratio {ratio:.3} (expected about 0.4)");
+        assert!(
+            (ratio - 0.4).abs() < 0.04,
+            "deviation ratio {ratio:.3} (expected about 0.4)"
+        );
     }
     // tangential at a/H = 50 (1 s; at 100 the coupled system needs 1600 nodes and 30 s):
     // the shear-spring deviation 1.17 H/a of tests/tangential.rs gives about 0.023
     let t = solve_tangential(&m, 50.0, &TangentialOptions::default()).unwrap();
     let spring = 2.0 / std::f64::consts::PI / 50.0;
     let dev = 1.0 - t.compliance / spring;
-    assert!(dev > 0.0 && (dev - 1.17 / 50.0).abs() < 0.005, "deviation {dev:.4}");
+    assert!(
+        dev > 0.0 && (dev - 1.17 / 50.0).abs() < 0.005,
+        "deviation {dev:.4}"
+    );
 }
 
 #[test]
@@ -41,15 +47,31 @@ fn near_incompressible_coatings_stay_finite_and_continuous_in_nu() {
         let c: Vec<f64> = [0.49, 0.499, 0.4999]
             .iter()
             .map(|&nu| {
-                let s = solve_normal(&Materials::rigid_substrate(nu).unwrap(), lam, &NormalOptions::default()).unwrap();
+                let s = solve_normal(
+                    &Materials::rigid_substrate(nu).unwrap(),
+                    lam,
+                    &NormalOptions::default(),
+                )
+                .unwrap();
                 assert!(s.c1.is_finite() && s.c2 > 0.0 && s.c3 > 0.0 && s.error_estimate < 1e-8);
                 s.c2
             })
             .collect();
         // monotone and converging: the last step is far smaller than the first
-        assert!(c[0] > c[1] && c[1] > c[2] || c[0] < c[1] && c[1] < c[2], "a/H {lam}: {c:?}");
-        assert!((c[2] - c[1]).abs() < 0.2 * (c[1] - c[0]).abs(), "a/H {lam}: {c:?}");
-        let t = solve_tangential(&Materials::rigid_substrate(0.499).unwrap(), lam, &TangentialOptions::default()).unwrap();
+        assert!(
+            c[0] > c[1] && c[1] > c[2] || c[0] < c[1] && c[1] < c[2],
+            "a/H {lam}: {c:?}"
+        );
+        assert!(
+            (c[2] - c[1]).abs() < 0.2 * (c[1] - c[0]).abs(),
+            "a/H {lam}: {c:?}"
+        );
+        let t = solve_tangential(
+            &Materials::rigid_substrate(0.499).unwrap(),
+            lam,
+            &TangentialOptions::default(),
+        )
+        .unwrap();
         assert!(t.compliance.is_finite() && t.compliance > 0.0);
     }
 }
@@ -61,15 +83,29 @@ fn extreme_modulus_ratios_converge() {
     for g in [10.0, 1e2, 1e3, 1e4] {
         let m = Materials::new(g, 0.3, 0.3).unwrap();
         let s = solve_normal(&m, 5.0, &NormalOptions::default()).unwrap();
-        assert!(s.error_estimate < 1e-8 && s.c2 > prev, "Gamma {g}: C2 {}", s.c2);
+        assert!(
+            s.error_estimate < 1e-8 && s.c2 > prev,
+            "Gamma {g}: C2 {}",
+            s.c2
+        );
         prev = s.c2;
         let t = solve_tangential(&m, 5.0, &TangentialOptions::default()).unwrap();
         assert!(t.compliance.is_finite() && t.error_estimate < 1e-8);
     }
     // Gamma -> 0 approaches the rigid base linearly
-    let rigid = solve_normal(&Materials::rigid_substrate(0.3).unwrap(), 3.0, &NormalOptions::default()).unwrap();
+    let rigid = solve_normal(
+        &Materials::rigid_substrate(0.3).unwrap(),
+        3.0,
+        &NormalOptions::default(),
+    )
+    .unwrap();
     for g in [1e-3, 1e-6] {
-        let s = solve_normal(&Materials::new(g, 0.3, 0.3).unwrap(), 3.0, &NormalOptions::default()).unwrap();
+        let s = solve_normal(
+            &Materials::new(g, 0.3, 0.3).unwrap(),
+            3.0,
+            &NormalOptions::default(),
+        )
+        .unwrap();
         let d = (s.c2 - rigid.c2).abs() / rigid.c2;
         assert!(d < 10.0 * g && d > 0.0, "Gamma {g}: rel diff {d:.1e}");
     }
@@ -103,9 +139,19 @@ fn an_unreachable_accuracy_is_reported_not_returned() {
         ..NormalOptions::default()
     };
     let e = solve_normal(&m, 20.0, &tight).unwrap_err().to_string();
-    assert!(e.contains("did not converge") && e.contains("16 nodes"), "{e}");
-    let e = solve_tangential(&m, 20.0, &TangentialOptions { n_max: 16, ..Default::default() })
-        .unwrap_err()
-        .to_string();
+    assert!(
+        e.contains("did not converge") && e.contains("16 nodes"),
+        "{e}"
+    );
+    let e = solve_tangential(
+        &m,
+        20.0,
+        &TangentialOptions {
+            n_max: 16,
+            ..Default::default()
+        },
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("did not converge"), "{e}");
 }

@@ -61,16 +61,16 @@ use crate::transform::{ChebSeries, CosineTransform};
 use super::solve::{normal_transform, peak_pressure, NormalOptions, NormalSolution};
 
 /// one resolution: `m` even Chebyshev polynomials.
-struct Level {
-    c1: f64,
-    c2: f64,
-    c3: f64,
-    peak: f64,
-    g: ChebSeries,
-    dg: ChebSeries,
-    integral_g: f64,
+pub(crate) struct Level {
+    pub(crate) c1: f64,
+    pub(crate) c2: f64,
+    pub(crate) c3: f64,
+    pub(crate) peak: f64,
+    pub(crate) g: ChebSeries,
+    pub(crate) dg: ChebSeries,
+    pub(crate) integral_g: f64,
     /// trailing coefficients of $G$ relative to $\sum|c_j|$.
-    tail: f64,
+    pub(crate) tail: f64,
 }
 
 /// the next even number $\ge n$.
@@ -192,7 +192,11 @@ fn galerkin_coefficients(
     solve_system("normal-contact Galerkin system", &a, &rhs)
 }
 
-fn solve_level(lambda: f64, transform: Option<&CosineTransform>, m: usize) -> Result<Level> {
+pub(crate) fn solve_level(
+    lambda: f64,
+    transform: Option<&CosineTransform>,
+    m: usize,
+) -> Result<Level> {
     let sol = galerkin_coefficients(lambda, transform, m)?;
     // T_{2j}(1) = 1
     let g1_at_1: f64 = (0..m).map(|j| sol[(j, 0)]).sum();

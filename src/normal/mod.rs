@@ -26,9 +26,11 @@
 //! Hertz ($K_N = 0$): $G = 1 - \sigma^2$, $C_1 = 1$, $C_2 = 3\pi/8$, $\hat p = \tfrac32\sqrt{1-\rho^2}$.
 
 mod galerkin;
+mod resolution;
 mod solve;
 mod stresses;
 
 pub use galerkin::solve_normal_galerkin;
+pub use resolution::{coefficients_at_resolution, Method};
 pub use solve::{solve_normal, NormalOptions, NormalSolution};
 pub use stresses::InterfaceStress;

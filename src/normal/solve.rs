@@ -108,17 +108,21 @@ fn pressure_from(dg: &ChebSeries, integral_g: f64, rho: f64) -> f64 {
 }
 
 /// one resolution: `n` half-range nodes.
-struct Level {
-    c1: f64,
-    c2: f64,
-    c3: f64,
-    peak: f64,
-    g: ChebSeries,
-    dg: ChebSeries,
-    integral_g: f64,
+pub(crate) struct Level {
+    pub(crate) c1: f64,
+    pub(crate) c2: f64,
+    pub(crate) c3: f64,
+    pub(crate) peak: f64,
+    pub(crate) g: ChebSeries,
+    pub(crate) dg: ChebSeries,
+    pub(crate) integral_g: f64,
 }
 
-fn solve_level(lambda: f64, transform: Option<&CosineTransform>, n: usize) -> Result<Level> {
+pub(crate) fn solve_level(
+    lambda: f64,
+    transform: Option<&CosineTransform>,
+    n: usize,
+) -> Result<Level> {
     let (s, w) = half_range_rule(n);
     let factor = lambda / PI;
     let kern = |x: f64, y: f64| -> f64 {

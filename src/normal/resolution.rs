@@ -1,0 +1,53 @@
+//! one solve at a fixed resolution, without adaptivity: the raw material of the cost study
+//! (`reproduce_accuracy`, `benches/accuracy.rs`).
+
+use super::galerkin;
+use super::solve::{self, normal_transform, peak_pressure};
+use crate::error::Result;
+use crate::kernels::LayeredBody;
+use crate::materials::Materials;
+use crate::transform::BetaRule;
+
+/// the two discretisations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Gauss-Legendre Nystrom, `n` half-range nodes.
+    Nystrom,
+    /// Chebyshev-Galerkin, `n` even Chebyshev polynomials.
+    Galerkin,
+}
+
+impl Method {
+    /// `nystrom` or `galerkin`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::Nystrom => "nystrom",
+            Method::Galerkin => "galerkin",
+        }
+    }
+}
+
+/// $(C_1, C_2, C_3)$ from a single solve with resolution `n`, kernel transform included
+/// (built, or taken from the cache).
+pub fn coefficients_at_resolution(
+    materials: &Materials,
+    a_over_h: f64,
+    n: usize,
+    method: Method,
+    rule: BetaRule,
+) -> Result<[f64; 3]> {
+    let body = LayeredBody::new(materials);
+    let transform = normal_transform(&body, a_over_h, rule);
+    let t = transform.as_deref();
+    match method {
+        Method::Nystrom => {
+            let l = solve::solve_level(a_over_h, t, n)?;
+            let (_, c3) = peak_pressure(&l.dg, l.integral_g);
+            Ok([l.c1, l.c2, c3])
+        }
+        Method::Galerkin => {
+            let l = galerkin::solve_level(a_over_h, t, n)?;
+            Ok([l.c1, l.c2, l.c3])
+        }
+    }
+}
