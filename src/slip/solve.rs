@@ -231,6 +231,8 @@ impl SlipProblem {
         let mut kxy = Mat::<f64>::zeros(nr, nc);
         let mut kyx = Mat::<f64>::zeros(nr, nc);
         let mut kyy = Mat::<f64>::zeros(nr, nc);
+        // the soft approximation needs the X-X kernel only: that is where it saves time
+        let need_all = approx == Approximation::Stiff;
         if let Some(k) = &self.kernels {
             let two_pi = 2.0 / PI;
             for i in 0..nr {
@@ -238,13 +240,15 @@ impl SlipProblem {
                 for j in 0..nc {
                     let q = lam * cols[j];
                     let (cl, ct) = k.c(p, q);
-                    let (ql, qt) = k.q(p, q);
-                    let (bl, bt) = k.q(q, p);
-                    let (dl, dt) = k.d(p, q);
                     kxx[(i, j)] = two_pi * ((1.0 - nu) * cl + ct);
-                    kxy[(i, j)] = -two_pi * c_nu * (ql - qt);
-                    kyx[(i, j)] = -two_pi * ((1.0 - nu) * bl - bt);
-                    kyy[(i, j)] = two_pi * c_nu * (dl + dt);
+                    if need_all {
+                        let (ql, qt) = k.q(p, q);
+                        let (bl, bt) = k.q(q, p);
+                        let (dl, dt) = k.d(p, q);
+                        kxy[(i, j)] = -two_pi * c_nu * (ql - qt);
+                        kyx[(i, j)] = -two_pi * ((1.0 - nu) * bl - bt);
+                        kyy[(i, j)] = two_pi * c_nu * (dl + dt);
+                    }
                 }
             }
         }

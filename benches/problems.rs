@@ -1,0 +1,60 @@
+//! tangential and micro-slip costs: one no-slip solve, the whole of Table 3 (40 solves), one
+//! slip solve in each approximation, and Tables 4-6 (24 A + 24 B solves).
+
+use std::hint::black_box;
+
+use coated_contact::reproduction::{slip_table, tangential_table};
+use coated_contact::slip::{Approximation, SlipOptions, SlipProblem};
+use coated_contact::tangential::{solve_tangential, TangentialOptions};
+use coated_contact::transform::cache;
+use coated_contact::Materials;
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+
+fn tangential(c: &mut Criterion) {
+    let m = Materials::new(2.0, 0.3, 0.28).unwrap();
+    let mut g = c.benchmark_group("tangential_solve_cold");
+    g.sample_size(10);
+    for lam in [1.0, 5.0] {
+        g.bench_with_input(BenchmarkId::from_parameter(lam), &lam, |b, &lam| {
+            b.iter(|| {
+                cache::clear();
+                solve_tangential(&m, black_box(lam), &TangentialOptions::default()).unwrap()
+            })
+        });
+    }
+    g.finish();
+    c.bench_function("table_3", |b| {
+        b.iter(|| {
+            cache::clear();
+            black_box(tangential_table(&TangentialOptions::default()).unwrap())
+        })
+    });
+}
+
+fn slip(c: &mut Criterion) {
+    let m = Materials::new(2.0, 0.3, 0.28).unwrap();
+    let p = SlipProblem::new(&m, 5.0, &SlipOptions::default()).unwrap();
+    let mut g = c.benchmark_group("slip_solve_c0.5_aH5");
+    g.sample_size(10);
+    for ap in [Approximation::Soft, Approximation::Stiff] {
+        g.bench_function(ap.name(), |b| {
+            b.iter(|| p.solve(black_box(0.5), ap).unwrap())
+        });
+    }
+    g.finish();
+    c.bench_function("tables_4_to_6", |b| {
+        b.iter(|| {
+            cache::clear();
+            for t in ["table4", "table5", "table6"] {
+                black_box(slip_table(t, &SlipOptions::default()).unwrap());
+            }
+        })
+    });
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(10);
+    targets = tangential, slip
+}
+criterion_main!(benches);
