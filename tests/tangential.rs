@@ -322,3 +322,19 @@ fn homogeneous_interface_stresses_are_cerruti_over_mindlin() {
     }
     println!("max abs difference from Cerruti-over-Mindlin: {worst:.2e}");
 }
+
+#[test]
+fn the_shared_kernel_evaluation_equals_the_separate_ones() {
+    let body = LayeredBody::new(&Materials::new(2.0, 0.3, 0.28).unwrap());
+    let k = TangentialKernels::new(&body, 4.0, BetaRule::default());
+    for &(p, q) in &[(0.3, 3.9), (2.0, 1.1), (3.7, 3.7), (0.1, 0.05), (1.0, 0.2)] {
+        let all = k.all(p, q);
+        let sep = [k.c(p, q), k.q(p, q), k.q(q, p), k.d(p, q)];
+        for (a, b) in all.iter().zip(&sep) {
+            assert!(
+                (a.0 - b.0).abs() < 1e-13 && (a.1 - b.1).abs() < 1e-13,
+                "({p}, {q}): {a:?} vs {b:?}"
+            );
+        }
+    }
+}

@@ -242,9 +242,7 @@ impl SlipProblem {
                     let (cl, ct) = k.c(p, q);
                     kxx[(i, j)] = two_pi * ((1.0 - nu) * cl + ct);
                     if need_all {
-                        let (ql, qt) = k.q(p, q);
-                        let (bl, bt) = k.q(q, p);
-                        let (dl, dt) = k.d(p, q);
+                        let [_, (ql, qt), (bl, bt), (dl, dt)] = k.all(p, q);
                         kxy[(i, j)] = -two_pi * c_nu * (ql - qt);
                         kyx[(i, j)] = -two_pi * ((1.0 - nu) * bl - bt);
                         kyy[(i, j)] = two_pi * c_nu * (dl + dt);

@@ -83,4 +83,28 @@ impl TangentialKernels {
             }
         })
     }
+
+    /// all four kernels at once, $(\mathcal C(p,q), \mathcal Q(p,q), \mathcal Q(q,p),
+    /// \mathcal D(p,q))$, sharing the six table lookups $F, F_1, F_2$ at $p \pm q$ (the
+    /// forms for small arguments fall back to [`Self::q`] and [`Self::d`]).
+    pub fn all(&self, p: f64, q: f64) -> [Pair; 4] {
+        if p.min(q) < SMALL {
+            return [self.c(p, q), self.q(p, q), self.q(q, p), self.d(p, q)];
+        }
+        let one = |t: &CosineTransform| -> [f64; 4] {
+            let (s, d) = (p + q, p - q);
+            let (fs, fd) = (t.value(s), t.value(d));
+            let (f1s, f1d) = (t.first_integral(s), t.first_integral(d));
+            let (f2s, f2d) = (t.second_integral(s), t.second_integral(d));
+            let c = 0.5 * (fs + fd);
+            let qpq = (f1s - f1d) / (2.0 * q) - c;
+            let qqp = (f1s + f1d) / (2.0 * p) - c;
+            let g = |f2: f64, f1: f64, x: f64| f2 - x * f1;
+            let dd = (g(f2s, f1s, s) - g(f2d, f1d, d)) / (2.0 * p * q) + c;
+            [c, qpq, qqp, dd]
+        };
+        let l = one(&self.fl);
+        let t = one(&self.ft);
+        [(l[0], t[0]), (l[1], t[1]), (l[2], t[2]), (l[3], t[3])]
+    }
 }

@@ -129,10 +129,7 @@ fn solve_level(
             let p = lambda * s[i];
             for j in 0..n {
                 let q = lambda * s[j];
-                let (cl, ct) = k.c(p, q);
-                let (ql, qt) = k.q(p, q);
-                let (bl, bt) = k.q(q, p);
-                let (dl, dt) = k.d(p, q);
+                let [(cl, ct), (ql, qt), (bl, bt), (dl, dt)] = k.all(p, q);
                 let ca = (1.0 - nu) * cl + ct;
                 let q_lt = ql - qt;
                 let q_b = (1.0 - nu) * bl - bt;
