@@ -19,7 +19,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::materials::{check_poisson, Materials};
-use crate::normal::{solve_normal, NormalOptions, NormalSolution};
+use crate::normal::{solve_normal, solve_normal_galerkin, Method, NormalOptions, NormalSolution};
 use crate::plot::{write_csv, Chart, Curve, Scale};
 use crate::slip::{Approximation, LoadState, SlipOptions, SlipProblem};
 use crate::tangential::{solve_tangential, TangentialOptions};
@@ -67,6 +67,13 @@ struct FileOutput {
     surface_stresses: Option<bool>,
 }
 
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct FileSolver {
+    method: Option<String>,
+    tolerance: Option<f64>,
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct FileScene {
@@ -75,6 +82,7 @@ struct FileScene {
     substrate: FileSubstrate,
     load: FileLoad,
     output: Option<FileOutput>,
+    solver: Option<FileSolver>,
 }
 
 /// a validated scene, SI units.
@@ -102,6 +110,10 @@ pub struct Scene {
     pub interface_stresses: bool,
     /// draw the surface stresses.
     pub surface_stresses: bool,
+    /// the discretisation of the normal problem (`[solver] method`, default Nystrom).
+    pub method: Method,
+    /// target relative accuracy (`[solver] tolerance`, default 1e-10).
+    pub tolerance: f64,
 }
 
 fn positive(key: &str, v: f64) -> Result<f64> {
@@ -233,6 +245,31 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
         None => Approximation::Soft,
     };
     let out = f.output.unwrap_or_default();
+    let solver = f.solver.unwrap_or_default();
+    let method = match solver
+        .method
+        .as_deref()
+        .map(|m| m.trim().to_ascii_lowercase())
+    {
+        None => Method::Nystrom,
+        Some(m) if m == "nystrom" => Method::Nystrom,
+        Some(m) if m == "galerkin" => Method::Galerkin,
+        Some(m) => {
+            return Err(Error::invalid(
+                "solver.method",
+                format!("'{m}'"),
+                "nystrom or galerkin",
+            ))
+        }
+    };
+    let tolerance = solver.tolerance.unwrap_or(1e-10);
+    if !(1e-13..=1e-3).contains(&tolerance) {
+        return Err(Error::invalid(
+            "solver.tolerance",
+            tolerance,
+            "a number in [1e-13, 1e-3]",
+        ));
+    }
     Ok(Scene {
         sphere_radius,
         thickness,
@@ -245,6 +282,8 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
         approximation,
         interface_stresses: out.interface_stresses.unwrap_or(false),
         surface_stresses: out.surface_stresses.unwrap_or(false),
+        method,
+        tolerance,
     })
 }
 
@@ -299,6 +338,11 @@ impl Scene {
             }
             Body::Layered(_) => (false, "nystrom, layered kernel"),
         };
+        let normal_method = if self.method == Method::Galerkin {
+            kernel.replace("nystrom", "chebyshev-galerkin")
+        } else {
+            kernel.to_string()
+        };
         let step = |e: &str, m: &str| Step {
             effect: e.to_string(),
             method: m.to_string(),
@@ -308,7 +352,7 @@ impl Scene {
             if closed {
                 "hertz (closed form)"
             } else {
-                kernel
+                &normal_method
             },
         )];
         if self.tangential_load.is_some() {
@@ -390,6 +434,10 @@ fn contact_radius(
     m: &Materials,
     options: &NormalOptions,
 ) -> Result<(f64, NormalSolution)> {
+    let solve_normal = |m: &Materials, lam: f64, o: &NormalOptions| match scene.method {
+        Method::Nystrom => solve_normal(m, lam, o),
+        Method::Galerkin => solve_normal_galerkin(m, lam, o),
+    };
     let r_eff = 0.5 * scene.sphere_radius;
     let mu1 = scene.coating_shear_modulus;
     let k = 2.0 * (1.0 - m.nu1) * scene.normal_load * r_eff / (PI * mu1);
@@ -530,7 +578,10 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
             r
         }
         Body::Layered(m) => {
-            let opts = NormalOptions::default();
+            let opts = NormalOptions {
+                tolerance: scene.tolerance,
+                ..NormalOptions::default()
+            };
             let (a, s) = contact_radius(scene, &m, &opts)?;
             est = est.max(s.error_estimate);
             let lam = a / scene.thickness;
@@ -550,11 +601,25 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                 files: vec![],
             };
             if let Some(px) = scene.tangential_load {
-                let t = solve_tangential(&m, lam, &TangentialOptions::default())?;
+                let t = solve_tangential(
+                    &m,
+                    lam,
+                    &TangentialOptions {
+                        tolerance: scene.tolerance,
+                        ..TangentialOptions::default()
+                    },
+                )?;
                 est = est.max(t.error_estimate);
                 r.tangential_compliance = Some(t.compliance / (mu1 * a));
                 if let Some(f) = scene.friction {
-                    let problem = SlipProblem::new(&m, lam, &SlipOptions::default())?;
+                    let problem = SlipProblem::new(
+                        &m,
+                        lam,
+                        &SlipOptions {
+                            tolerance: scene.tolerance.max(1e-12),
+                            ..SlipOptions::default()
+                        },
+                    )?;
                     match problem.stick_ratio_for_load(px / (f * pz), scene.approximation)? {
                         LoadState::GrossSliding => r.gross_sliding = Some(true),
                         LoadState::PartialSlip(sl) => {

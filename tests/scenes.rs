@@ -244,3 +244,29 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn the_galerkin_method_gives_the_same_scene() {
+    let a = solve_scene(&scene(LAYERED), &tmp(), "m").unwrap();
+    let g = solve_scene(
+        &scene(&(LAYERED.to_string() + "[solver]\nmethod = \"galerkin\"\n")),
+        &tmp(),
+        "m",
+    )
+    .unwrap();
+    assert!(g.plan[0].method.contains("galerkin"), "{:?}", g.plan);
+    for (x, y) in [
+        (a.contact_radius, g.contact_radius),
+        (a.approach, g.approach),
+        (a.peak_pressure, g.peak_pressure),
+    ] {
+        assert!((x - y).abs() < 1e-9 * x, "{x} vs {y}");
+    }
+    let e = parse_scene(&(LAYERED.to_string() + "[solver]\nmethod = \"fem\"\n"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("solver.method") && e.contains("nystrom or galerkin"),
+        "{e}"
+    );
+}
