@@ -182,6 +182,12 @@ pub fn run_normal_table(name: &str) -> ExitCode {
         );
         Ok(all_accounted_for(&t.entries))
     })();
+    table_exit(name, start, result)
+}
+
+/// the exit status of a table binary: 0 when every entry is accounted for, 1 on an
+/// unexplained mismatch, 2 on a failed solve; prints the time.
+fn table_exit(name: &str, start: std::time::Instant, result: Result<bool>) -> ExitCode {
     println!("time: {:.2} s", start.elapsed().as_secs_f64());
     match result {
         Ok(true) => ExitCode::SUCCESS,
@@ -613,18 +619,7 @@ pub fn run_tangential_table() -> ExitCode {
         );
         Ok(all_accounted_for(&t.entries))
     })();
-    println!("time: {:.2} s", start.elapsed().as_secs_f64());
-    match result {
-        Ok(true) => ExitCode::SUCCESS,
-        Ok(false) => {
-            eprintln!("table3: unexplained mismatches with the paper (see above)");
-            ExitCode::from(1)
-        }
-        Err(e) => {
-            eprintln!("table3: {e}");
-            ExitCode::from(2)
-        }
-    }
+    table_exit("table3", start, result)
 }
 
 /// Fig. 5: interface stresses under tangential load without slip at $a/H = 1$, both pairs,
@@ -912,18 +907,7 @@ pub fn run_slip_table(name: &str) -> ExitCode {
         );
         Ok(all_accounted_for(&t.entries))
     })();
-    println!("time: {:.2} s", start.elapsed().as_secs_f64());
-    match result {
-        Ok(true) => ExitCode::SUCCESS,
-        Ok(false) => {
-            eprintln!("{name}: unexplained mismatches with the paper (see above)");
-            ExitCode::from(1)
-        }
-        Err(e) => {
-            eprintln!("{name}: {e}");
-            ExitCode::from(2)
-        }
-    }
+    table_exit(name, start, result)
 }
 
 /// the stick ratios of Fig. 7.

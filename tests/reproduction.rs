@@ -10,33 +10,62 @@ use coated_contact::reproduction::{normal_table, slip_table, table_materials, ta
 use coated_contact::slip::SlipOptions;
 use coated_contact::tangential::TangentialOptions;
 
+/// every entry matches or is a recorded discrepancy, and every recorded discrepancy of the
+/// table is still one (a stale explanation would hide a change).
+fn check_entries(name: &str, entries: &[coated_contact::report::Entry]) {
+    let mut known = 0;
+    for e in entries {
+        assert_ne!(
+            e.verdict,
+            Verdict::Mismatch,
+            "{name} {} {}: {}",
+            e.row,
+            e.column,
+            e.computed
+        );
+        if matches!(e.verdict, Verdict::KnownDiscrepancy(_)) {
+            known += 1;
+        }
+    }
+    let recorded = paper()
+        .known_discrepancies
+        .iter()
+        .filter(|d| d.table == name)
+        .count();
+    assert_eq!(
+        known, recorded,
+        "{name}: every recorded discrepancy must still be one"
+    );
+}
+
 #[test]
 fn tables_1_and_2_have_no_unexplained_mismatch() {
-    let p = paper();
     for name in ["table1", "table2"] {
-        let t = normal_table(name, &NormalOptions::default()).unwrap();
-        let mut known = 0;
-        for e in &t.entries {
-            assert_ne!(
-                e.verdict,
-                Verdict::Mismatch,
-                "{name} {} {}: {}",
-                e.row,
-                e.column,
-                e.computed
-            );
-            if matches!(e.verdict, Verdict::KnownDiscrepancy(_)) {
-                known += 1;
-            }
-        }
-        let recorded = p
-            .known_discrepancies
-            .iter()
-            .filter(|d| d.table == name)
-            .count();
-        assert_eq!(
-            known, recorded,
-            "{name}: every recorded discrepancy must still be one"
+        check_entries(
+            name,
+            &normal_table(name, &NormalOptions::default())
+                .unwrap()
+                .entries,
+        );
+    }
+}
+
+#[test]
+fn table3_has_no_unexplained_mismatch() {
+    check_entries(
+        "table3",
+        &tangential_table(&TangentialOptions::default())
+            .unwrap()
+            .entries,
+    );
+}
+
+#[test]
+fn tables_4_to_6_have_no_unexplained_mismatch() {
+    for name in ["table4", "table5", "table6"] {
+        check_entries(
+            name,
+            &slip_table(name, &SlipOptions::default()).unwrap().entries,
         );
     }
 }
@@ -63,65 +92,5 @@ fn committed_table_csv_is_reproduced() {
                 );
             }
         }
-    }
-}
-
-#[test]
-fn table3_has_no_unexplained_mismatch() {
-    let p = paper();
-    let t = tangential_table(&TangentialOptions::default()).unwrap();
-    let mut known = 0;
-    for e in &t.entries {
-        assert_ne!(
-            e.verdict,
-            Verdict::Mismatch,
-            "table3 {} {}: {}",
-            e.row,
-            e.column,
-            e.computed
-        );
-        if matches!(e.verdict, Verdict::KnownDiscrepancy(_)) {
-            known += 1;
-        }
-    }
-    let recorded = p
-        .known_discrepancies
-        .iter()
-        .filter(|d| d.table == "table3")
-        .count();
-    assert_eq!(
-        known, recorded,
-        "every recorded discrepancy must still be one"
-    );
-}
-
-#[test]
-fn tables_4_to_6_have_no_unexplained_mismatch() {
-    let p = paper();
-    for name in ["table4", "table5", "table6"] {
-        let t = slip_table(name, &SlipOptions::default()).unwrap();
-        let mut known = 0;
-        for e in &t.entries {
-            assert_ne!(
-                e.verdict,
-                Verdict::Mismatch,
-                "{name} {} {}: {}",
-                e.row,
-                e.column,
-                e.computed
-            );
-            if matches!(e.verdict, Verdict::KnownDiscrepancy(_)) {
-                known += 1;
-            }
-        }
-        let recorded = p
-            .known_discrepancies
-            .iter()
-            .filter(|d| d.table == name)
-            .count();
-        assert_eq!(
-            known, recorded,
-            "{name}: every recorded discrepancy must still be one"
-        );
     }
 }
