@@ -10,7 +10,8 @@
 //! load control: the normal load fixes $a$ through $a^3 = C_2(a/H)\,2(1-\nu_1)P_zR/(\pi\mu_1)$
 //! (Brent's method, crate `roots`, on a bracket found by halving or doubling the Hertz radius of
 //! the coating material; $R$ is half the sphere radius); with friction, $P_x/(fP_z)$ fixes $c/a$
-//! ([`crate::slip::SlipProblem::stick_ratio_for_load`]); $P_x \ge fP_z$ is gross sliding.
+//! ([`crate::slip::SlipProblem::stick_ratio_for_load`]); $P_x \ge fP_z$ is gross sliding, and a
+//! load too small to open a slip annulus wider than $10^{-3}a$ returns the no-slip values.
 
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
@@ -21,7 +22,7 @@ use crate::error::{Error, Result};
 use crate::materials::{check_poisson, Materials};
 use crate::normal::{solve_normal, solve_normal_galerkin, Method, NormalOptions, NormalSolution};
 use crate::plot::{write_csv, Chart, Curve, Scale};
-use crate::slip::{Approximation, LoadState, SlipOptions, SlipProblem};
+use crate::slip::{Approximation, LoadState, SlipOptions, SlipProblem, STICK_RANGE};
 use crate::tangential::{solve_tangential, TangentialOptions};
 
 /// the embedded default scene (`examples/hard_coating_steel.toml`).
@@ -610,7 +611,8 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                     },
                 )?;
                 est = est.max(t.error_estimate);
-                r.tangential_compliance = Some(t.compliance / (mu1 * a));
+                let t_compliance = t.compliance / (mu1 * a);
+                r.tangential_compliance = Some(t_compliance);
                 if let Some(f) = scene.friction {
                     let problem = SlipProblem::new(
                         &m,
@@ -620,9 +622,24 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                             ..SlipOptions::default()
                         },
                     )?;
-                    match problem.stick_ratio_for_load(px / (f * pz), scene.approximation)? {
-                        LoadState::GrossSliding => r.gross_sliding = Some(true),
-                        LoadState::PartialSlip(sl) => {
+                    let t = px / (f * pz);
+                    // below the load at which c/a = STICK_RANGE.1 (0.999) the stick circle
+                    // covers the contact to within 1e-3 of its radius: the no-slip values
+                    // apply to that accuracy (and exactly at P_x = 0)
+                    let full = problem.solve(STICK_RANGE.1, scene.approximation)?;
+                    let state = if t <= full.px_over_f_pz {
+                        None
+                    } else {
+                        Some(problem.stick_ratio_for_load(t, scene.approximation)?)
+                    };
+                    match state {
+                        None => {
+                            r.gross_sliding = Some(false);
+                            r.stick_radius = Some(a);
+                            r.tangential_displacement = Some(t_compliance * px);
+                        }
+                        Some(LoadState::GrossSliding) => r.gross_sliding = Some(true),
+                        Some(LoadState::PartialSlip(sl)) => {
                             est = est.max(sl.error_estimate);
                             r.gross_sliding = Some(false);
                             r.stick_radius = Some(sl.stick_ratio * a);

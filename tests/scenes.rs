@@ -270,3 +270,22 @@ fn the_galerkin_method_gives_the_same_scene() {
         "{e}"
     );
 }
+
+#[test]
+fn tiny_and_zero_tangential_loads_are_full_stick() {
+    for px in [0.0, 1e-6] {
+        let r = solve_scene(
+            &scene(&(LAYERED.to_string() + &format!("tangential = {px:e}\nfriction = 0.3\n"))),
+            &tmp(),
+            "z",
+        )
+        .unwrap();
+        assert_eq!(r.gross_sliding, Some(false));
+        assert_eq!(r.stick_radius, Some(r.contact_radius));
+        let d = r.tangential_displacement.unwrap();
+        assert!(
+            (d - r.tangential_compliance.unwrap() * px).abs() <= 1e-15,
+            "{d}"
+        );
+    }
+}
