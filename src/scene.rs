@@ -423,6 +423,8 @@ pub struct SceneResult {
     pub plan: Plan,
     /// files written (stress figures and tables).
     pub files: Vec<String>,
+    /// where the scene strains the theory's assumptions (e.g. a contact not small against R).
+    pub warnings: Vec<String>,
 }
 
 fn hertz_radius(load: f64, r_eff: f64, mu: f64, nu: f64) -> f64 {
@@ -549,6 +551,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                 error_estimate: 0.0,
                 plan: plan.clone(),
                 files: vec![],
+                warnings: vec![],
             };
             if let Some(px) = scene.tangential_load {
                 r.tangential_compliance = Some((2.0 - nu) / (4.0 * mu * a));
@@ -600,6 +603,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                 error_estimate: 0.0,
                 plan: plan.clone(),
                 files: vec![],
+                warnings: vec![],
             };
             if let Some(px) = scene.tangential_load {
                 let t = solve_tangential(
@@ -658,6 +662,13 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
     let mut result = result;
     result.error_estimate = est;
     result.files = files;
+    let a_over_r = result.contact_radius / r_eff;
+    if a_over_r > 0.1 {
+        result.warnings.push(format!(
+            "a/R = {a_over_r:.3}: the theory assumes a contact small against the effective radius \
+             (half-space kernels, parabolic gap); results beyond a/R of about 0.1 lose accuracy"
+        ));
+    }
     let finite = [result.contact_radius, result.approach, result.peak_pressure]
         .iter()
         .chain(result.tangential_compliance.iter())
@@ -856,6 +867,9 @@ pub fn report(scene: &Scene, r: &SceneResult) -> String {
         "largest relative error estimate {:.1e}\n",
         r.error_estimate
     ));
+    for w in &r.warnings {
+        s.push_str(&format!("warning: {w}\n"));
+    }
     for f in &r.files {
         s.push_str(&format!("wrote {f}\n"));
     }
