@@ -27,11 +27,13 @@
 //! $2\Delta$ of the two bodies) $C_x\mu_1 a = 2\Delta\mu_1 a/P_x = 1/(4\int_0^1 X)$. Homogeneous
 //! body or $\lambda = 0$: $X = 1/(2-\nu_1)$, $Y = 0$, Mindlin's $C_x\mu_1 a = (2-\nu_1)/4$.
 
+mod galerkin;
 mod kernels;
 pub(crate) mod shape;
 pub(crate) mod solve;
 mod stresses;
 
+pub use galerkin::solve_tangential_galerkin;
 pub use kernels::TangentialKernels;
 pub use solve::{solve_tangential, TangentialOptions, TangentialSolution};
 pub use stresses::{SurfaceShear, TangentialInterfaceStress};

@@ -1,0 +1,362 @@
+//! a Chebyshev-Galerkin solution of the coupled no-slip tangential equations, independent of
+//! the Nystrom discretisation of [`super::solve_tangential`] (it shares only the kernels of
+//! [`TangentialKernels`], i.e. the transform tables, and the linear solve with its residual
+//! check).
+//!
+//! # the method
+//! all kernels $\mathcal C$, $\mathcal Q$, $\mathcal D$ are even in both arguments and
+//! $\frac1\sigma\int_0^\sigma X$ is even for even $X$, so the equations of [`super`] hold as
+//! equations between even functions on $[-1, 1]$. $X$ and $Y$ are expanded in even Chebyshev
+//! polynomials, $X = \sum_{j<m} a_jT_{2j}$, $Y = \sum_{j<m} b_jT_{2j}$ ($Y = O(\sigma^2)$ is
+//! not imposed; the expansion approaches it as $m$ grows), and both residuals are made
+//! orthogonal to $T_{2i}$, $i < m$, in $\langle u, v\rangle = \int_{-1}^1 uv\,(1-s^2)^{-1/2}ds$
+//! ($\langle T_0, T_0\rangle = d_0 = \pi$, $\langle T_{2i}, T_{2i}\rangle = d_i = \pi/2$), as for
+//! the normal problem ([`crate::normal::solve_normal_galerkin`]). With $f = 2\lambda/\pi$,
+//! $$ (2-\nu)a_i + \frac{f}{d_i}\sum_j\big(K^{A}_{ij}a_j - c_\nu K^{Q}_{ij}b_j\big) = \delta_{i0},$$
+//! $$ \frac{4(1-\nu)}{2-\nu}b_i - \nu a_i + \nu\sum_j V_{ij}a_j +
+//!    \frac{f}{d_i}\sum_j\big(-K^{B}_{ij}a_j + c_\nu K^{D}_{ij}b_j\big) = 0, $$
+//! $K^{k}_{ij} = \int_{-1}^1\frac{T_{2i}(s)}{\sqrt{1-s^2}}\int_0^1k(\lambda s,\lambda t)
+//! T_{2j}(t)\,dt\,ds$ for $k = \mathcal C[A](p,q)$, $\mathcal Q[K_L-K_T](p,q)$,
+//! $\mathcal Q[B](q,p)$, $\mathcal D[K_L+K_T](p,q)$. The double integrals are
+//! $A^{\mathsf T}\Phi_k B$ with Gauss-Chebyshev in $s$ and Fejér's first rule in $t$, both on
+//! their positive halves by parity, of the sizes the normal solver uses (the kernels are built
+//! from $F$, $F_1$, $F_2$ at $\lambda(s\pm t)$, analytic in the same strip
+//! $|\Im s| < 2/\lambda$): $N_s = m + \lceil 20/\ln\rho\rceil + 16$,
+//! $N_t = 2m + \lceil 40/\ln\rho\rceil + 16$, $\ln\rho = \operatorname{asinh}(2/\lambda)$.
+//!
+//! the Volterra term is exact for the expansion: $g_j(\sigma) = \frac1\sigma\int_0^\sigma T_{2j}$
+//! is an even polynomial of degree $2j$, $g_0 = 1$ and, from
+//! $\int_0^\sigma T_{2j} = \frac12\big[\frac{T_{2j+1}}{2j+1} - \frac{T_{2j-1}}{2j-1}\big]$ and
+//! $T_{2k+1}(\sigma)/\sigma = (-1)^k\big[1 + 2\sum_{l=1}^k(-1)^lT_{2l}\big]$,
+//! $$ g_j = \frac{T_{2j}}{2j+1} + \frac{2j}{4j^2-1}\sum_{l<j}(-1)^{j+l}\,e_l\,T_{2l},
+//!    \qquad e_0 = 1,\ e_l = 2, $$
+//! so $V_{ij}$, the $T_{2i}$ coefficient of $g_j$, is known in closed form (upper triangular, no
+//! division by $\sigma$, no cancellation; checked against quadrature on points avoiding
+//! $\sigma = 0$ in the unit tests).
+//!
+//! then $\int_0^1 X = \sum_j a_j/(1-4j^2)$ and $C_x\mu_1a = 1/(4\int_0^1 X)$.
+//!
+//! # accuracy control
+//! $m$ starts at $\max(8, n_{\rm start}, \lceil 4\lambda\rceil)$ and is doubled until (i) the
+//! compliances of $m$ and $2m$ agree to the tolerance and (ii) the trailing coefficients of
+//! the $2m$ expansion, $\max_{j\ge 2m-3}(|a_j|, |b_j|)/\sum_j(|a_j| + |b_j|)$, are below it too;
+//! the estimate reported is the larger of the two (as for the normal problem: pessimistic for
+//! the returned $2m$ solution, whose error falls geometrically in $m$). More than
+//! $n_{\rm max}$ terms fail with [`Error::NotConverged`].
+//!
+//! # the result
+//! a [`TangentialSolution`] (so the surface and interface stresses work on it unchanged):
+//! `compliance`, `error_estimate`, `nodes` = the final number $m$ of terms per unknown, and
+//! $X$, $Y$ at the $m$ positive nodes of the $2m$-point Gauss-Legendre rule, through which the
+//! even Legendre shapes reproduce the degree-$(2m-2)$ expansions exactly.
+
+use std::f64::consts::PI;
+
+use faer::Mat;
+
+use super::kernels::TangentialKernels;
+use super::shape::EvenLegendre;
+use super::solve::{TangentialOptions, TangentialSolution};
+use crate::error::{Error, Result};
+use crate::fredholm::nystrom::{half_range_rule, solve_system};
+use crate::kernels::LayeredBody;
+use crate::materials::{check_non_negative, Materials};
+
+/// one resolution: `m` even Chebyshev polynomials for each of $X$, $Y$.
+struct Level {
+    compliance: f64,
+    /// coefficients of $X$.
+    a: Vec<f64>,
+    /// coefficients of $Y$.
+    b: Vec<f64>,
+    /// trailing coefficients relative to $\sum(|a_j| + |b_j|)$.
+    tail: f64,
+}
+
+/// the next even number $\ge n$.
+fn even(n: usize) -> usize {
+    n + n % 2
+}
+
+/// the quadrature sizes $(N_s, N_t)$ on $[-1, 1]$ for `m` unknowns at $\lambda$.
+fn quadrature_sizes(lambda: f64, m: usize) -> (usize, usize) {
+    let log_rho = (2.0 / lambda).asinh();
+    let ns = m + (20.0 / log_rho).ceil() as usize + 16;
+    let nt = 2 * m + (40.0 / log_rho).ceil() as usize + 16;
+    (even(ns), even(nt))
+}
+
+/// the positive half of Fejér's first rule with `n` (even) nodes on $[-1, 1]$: angles
+/// $\theta_l = (2l+1)\pi/(2n)$, $l < n/2$, and weights
+/// $\frac2n\big[1 - 2\sum_{j=1}^{n/2}\cos(2j\theta_l)/(4j^2-1)\big]$ (each weight stands for
+/// the pair $\pm t_l$, so $\sum_l w_l f(t_l) = \int_0^1 f$ for even $f$).
+fn fejer_half(n: usize) -> (Vec<f64>, Vec<f64>) {
+    let half = n / 2;
+    let mut theta = Vec::with_capacity(half);
+    let mut w = Vec::with_capacity(half);
+    for l in 0..half {
+        let th = (2 * l + 1) as f64 * PI / (2 * n) as f64;
+        let s: f64 = (1..=half)
+            .map(|j| {
+                let jf = j as f64;
+                (2.0 * jf * th).cos() / (4.0 * jf * jf - 1.0)
+            })
+            .sum();
+        theta.push(th);
+        w.push(2.0 / n as f64 * (1.0 - 2.0 * s));
+    }
+    (theta, w)
+}
+
+/// $V_{ij}$: the $T_{2i}$ coefficient of $\sigma^{-1}\int_0^\sigma T_{2j}$ (module doc).
+fn volterra_coefficients(m: usize) -> Mat<f64> {
+    Mat::<f64>::from_fn(m, m, |i, j| {
+        if i > j {
+            0.0
+        } else if j == 0 {
+            1.0
+        } else if i == j {
+            1.0 / (2 * j + 1) as f64
+        } else {
+            let jf = j as f64;
+            let sign = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
+            let e = if i == 0 { 1.0 } else { 2.0 };
+            sign * e * 2.0 * jf / (4.0 * jf * jf - 1.0)
+        }
+    })
+}
+
+/// the four Galerkin kernel matrices $(K^A, K^Q, K^B, K^D)$ for `m` unknowns.
+fn kernel_matrices(lambda: f64, k: &TangentialKernels, nu: f64, m: usize) -> [Mat<f64>; 4] {
+    let (ns, nt) = quadrature_sizes(lambda, m);
+    // s: positive half of the ns-point Gauss-Chebyshev rule, weight 2 pi / ns per node (the
+    // integrand is even in s)
+    let theta_s: Vec<f64> = (0..ns / 2)
+        .map(|k| (2 * k + 1) as f64 * PI / (2 * ns) as f64)
+        .collect();
+    let ws = 2.0 * PI / ns as f64;
+    let (theta_t, wt) = fejer_half(nt);
+    let (hs, ht) = (ns / 2, nt / 2);
+    let mut phi = [
+        Mat::<f64>::zeros(hs, ht),
+        Mat::<f64>::zeros(hs, ht),
+        Mat::<f64>::zeros(hs, ht),
+        Mat::<f64>::zeros(hs, ht),
+    ];
+    for (r, th_s) in theta_s.iter().enumerate() {
+        let p = lambda * th_s.cos();
+        for (c, th_t) in theta_t.iter().enumerate() {
+            let q = lambda * th_t.cos();
+            let [(cl, ct), (ql, qt), (bl, bt), (dl, dt)] = k.all(p, q);
+            phi[0][(r, c)] = (1.0 - nu) * cl + ct;
+            phi[1][(r, c)] = ql - qt;
+            phi[2][(r, c)] = (1.0 - nu) * bl - bt;
+            phi[3][(r, c)] = dl + dt;
+        }
+    }
+    // T_{2j}(cos theta) = cos(2 j theta)
+    let b = Mat::<f64>::from_fn(ht, m, |l, j| wt[l] * (2.0 * j as f64 * theta_t[l]).cos());
+    let a = Mat::<f64>::from_fn(hs, m, |k, i| ws * (2.0 * i as f64 * theta_s[k]).cos());
+    phi.map(|f| a.transpose() * (&f * &b))
+}
+
+/// the $2m\times2m$ Galerkin matrix (rows: projections of the two equations divided by $d_i$;
+/// columns: $a$, then $b$).
+fn galerkin_matrix(
+    nu: f64,
+    lambda: f64,
+    kernels: Option<&TangentialKernels>,
+    m: usize,
+) -> Mat<f64> {
+    let c_nu = 2.0 * (1.0 - nu) / (2.0 - nu);
+    let v = volterra_coefficients(m);
+    let mut g = Mat::<f64>::zeros(2 * m, 2 * m);
+    for i in 0..m {
+        g[(i, i)] = 2.0 - nu;
+        g[(m + i, m + i)] = 4.0 * (1.0 - nu) / (2.0 - nu);
+        g[(m + i, i)] = -nu;
+        for j in i..m {
+            g[(m + i, j)] += nu * v[(i, j)];
+        }
+    }
+    if let Some(k) = kernels {
+        let [ka, kq, kb, kd] = kernel_matrices(lambda, k, nu, m);
+        let f = 2.0 * lambda / PI;
+        for i in 0..m {
+            let fi = f / if i == 0 { PI } else { 0.5 * PI };
+            for j in 0..m {
+                g[(i, j)] += fi * ka[(i, j)];
+                g[(i, m + j)] -= fi * c_nu * kq[(i, j)];
+                g[(m + i, j)] -= fi * kb[(i, j)];
+                g[(m + i, m + j)] += fi * c_nu * kd[(i, j)];
+            }
+        }
+    }
+    g
+}
+
+fn solve_level(
+    nu: f64,
+    lambda: f64,
+    kernels: Option<&TangentialKernels>,
+    m: usize,
+) -> Result<Level> {
+    let g = galerkin_matrix(nu, lambda, kernels, m);
+    // <1, T_{2i}> / d_i = delta_{i0}
+    let rhs = Mat::<f64>::from_fn(2 * m, 1, |i, _| if i == 0 { 1.0 } else { 0.0 });
+    let sol = solve_system("tangential Galerkin system", &g, &rhs)?;
+    let a: Vec<f64> = (0..m).map(|j| sol[(j, 0)]).collect();
+    let b: Vec<f64> = (0..m).map(|j| sol[(m + j, 0)]).collect();
+    // int_0^1 T_{2j} = 1/(1 - 4 j^2)
+    let integral_x: f64 = a
+        .iter()
+        .enumerate()
+        .map(|(j, &aj)| aj / (1.0 - 4.0 * (j * j) as f64))
+        .sum();
+    if !(integral_x.is_finite() && integral_x > 0.0) {
+        return Err(Error::not_converged(
+            "tangential Galerkin solution",
+            format!("non-physical result: integral of X = {integral_x}"),
+        ));
+    }
+    let scale: f64 = a.iter().chain(&b).map(|x| x.abs()).sum();
+    let from = m.saturating_sub(3);
+    let tail = a[from..]
+        .iter()
+        .chain(&b[from..])
+        .fold(0.0f64, |t, x| t.max(x.abs()))
+        / scale.max(f64::MIN_POSITIVE);
+    Ok(Level {
+        compliance: 1.0 / (4.0 * integral_x),
+        a,
+        b,
+        tail,
+    })
+}
+
+/// $\sum_j c_jT_{2j}(\sigma)$ (Clenshaw in $T_2(\sigma) = 2\sigma^2 - 1$, as
+/// $T_{2j}(\sigma) = T_j(T_2(\sigma))$).
+fn even_cheb_eval(c: &[f64], sigma: f64) -> f64 {
+    let x = 2.0 * sigma * sigma - 1.0;
+    let (mut b1, mut b2) = (0.0, 0.0);
+    for &cj in c.iter().skip(1).rev() {
+        let b0 = cj + 2.0 * x * b1 - b2;
+        b2 = b1;
+        b1 = b0;
+    }
+    c.first().copied().unwrap_or(0.0) + x * b1 - b2
+}
+
+/// solves the no-slip tangential problem at $\lambda = a/H$ by the Chebyshev-Galerkin method
+/// of the module doc, doubling the number $m$ of even Chebyshev polynomials per unknown (from
+/// $\max(8, n_{\rm start}, \lceil 4\lambda\rceil)$ up to `options.n_max`) until the compliance
+/// of $m$ and $2m$ agrees to `options.tolerance` and the trailing coefficients are below it.
+/// `nodes` of the result is the final $m$.
+pub fn solve_tangential_galerkin(
+    materials: &Materials,
+    a_over_h: f64,
+    options: &TangentialOptions,
+) -> Result<TangentialSolution> {
+    check_non_negative("a_over_h", a_over_h)?;
+    crate::trace::bump(|c| c.tangential += 1);
+    let body = LayeredBody::new(materials);
+    let kernels = if a_over_h == 0.0 || materials.is_homogeneous() {
+        None
+    } else {
+        Some(TangentialKernels::new(&body, a_over_h, options.beta_rule))
+    };
+    let nu = materials.nu1;
+    let mut m = 8usize
+        .max(options.n_start)
+        .max((4.0 * a_over_h).ceil() as usize);
+    let mut coarse = solve_level(nu, a_over_h, kernels.as_ref(), m)?;
+    loop {
+        let fine_m = 2 * m;
+        if fine_m > options.n_max {
+            return Err(Error::not_converged(
+                "tangential Galerkin solution",
+                format!(
+                    "no agreement to {:.0e} up to {} Chebyshev terms (a/H = {a_over_h})",
+                    options.tolerance, options.n_max
+                ),
+            ));
+        }
+        let fine = solve_level(nu, a_over_h, kernels.as_ref(), fine_m)?;
+        let change = (coarse.compliance - fine.compliance).abs() / fine.compliance;
+        let est = change.max(fine.tail);
+        if est <= options.tolerance {
+            let (s, w) = half_range_rule(fine_m);
+            let x: Vec<f64> = s.iter().map(|&t| even_cheb_eval(&fine.a, t)).collect();
+            let y: Vec<f64> = s.iter().map(|&t| even_cheb_eval(&fine.b, t)).collect();
+            let h: Vec<f64> = s.iter().zip(&y).map(|(t, y)| y / (t * t)).collect();
+            return Ok(TangentialSolution {
+                x_shape: EvenLegendre::through(&s, &w, &x),
+                y_shape: EvenLegendre::through(&s, &w, &y),
+                h_shape: EvenLegendre::through(&s, &w, &h),
+                materials: *materials,
+                a_over_h,
+                compliance: fine.compliance,
+                error_estimate: est,
+                nodes: fine_m,
+                sigma: s,
+                x,
+                y,
+            });
+        }
+        coarse = fine;
+        m = fine_m;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn volterra_coefficients_match_quadrature_away_from_zero() {
+        // project sigma^{-1} int_0^sigma T_{2j} onto T_{2i} by Gauss-Chebyshev on an even
+        // number of nodes (none at sigma = 0), the integral from the antiderivative
+        let m = 40;
+        let v = volterra_coefficients(m);
+        let n = 4 * m;
+        let mut worst = 0.0f64;
+        for j in 0..m {
+            let g = |s: f64| -> f64 {
+                let th = s.acos();
+                let n2 = 2 * j;
+                let int = if j == 0 {
+                    s
+                } else {
+                    0.5 * (((n2 + 1) as f64 * th).cos() / (n2 + 1) as f64
+                        - ((n2 - 1) as f64 * th).cos() / (n2 - 1) as f64)
+                };
+                int / s
+            };
+            for i in 0..m {
+                let q: f64 = (0..n)
+                    .map(|k| {
+                        let th = (2 * k + 1) as f64 * PI / (2 * n) as f64;
+                        PI / n as f64 * g(th.cos()) * (2.0 * i as f64 * th).cos()
+                    })
+                    .sum();
+                let d = if i == 0 { PI } else { 0.5 * PI };
+                worst = worst.max((q / d - v[(i, j)]).abs());
+            }
+        }
+        assert!(worst < 1e-11, "{worst:.1e}");
+    }
+
+    #[test]
+    fn even_clenshaw_is_the_trigonometric_form() {
+        let c = [0.3, -1.2, 0.7, 0.25, -0.4];
+        for &s in &[0.0, 0.1, 0.5, 0.93, 1.0] {
+            let th = f64::acos(s);
+            let v: f64 = c
+                .iter()
+                .enumerate()
+                .map(|(j, cj)| cj * (2.0 * j as f64 * th).cos())
+                .sum();
+            assert!((even_cheb_eval(&c, s) - v).abs() < 1e-14);
+        }
+    }
+}

@@ -1,0 +1,226 @@
+//! the Chebyshev-Galerkin tangential solver against the Nystrom solver: two discretisations of
+//! the same coupled equations (they share only the kernel transforms), Mindlin limits, the
+//! paper's Table 3 cases and a spread off the paper; timings printed.
+
+use std::time::Instant;
+
+use coated_contact::kernels::LayeredBody;
+use coated_contact::tangential::{
+    solve_tangential, solve_tangential_galerkin, TangentialKernels, TangentialOptions,
+};
+use coated_contact::Materials;
+
+fn compare(cases: &[(Materials, f64)], limit: f64) {
+    let opts = TangentialOptions::default();
+    let (mut worst_abs, mut worst_rel) = (0.0f64, 0.0f64);
+    let mut failures = Vec::new();
+    for &(m, lam) in cases {
+        let g = solve_tangential_galerkin(&m, lam, &opts)
+            .unwrap_or_else(|e| panic!("{m:?} a/H {lam}: Galerkin failed: {e}"));
+        let n = solve_tangential(&m, lam, &opts)
+            .unwrap_or_else(|e| panic!("{m:?} a/H {lam}: Nystrom failed: {e}"));
+        let da = (g.compliance - n.compliance).abs();
+        let dr = da / n.compliance.abs();
+        println!(
+            "Gamma {:>6} nu1 {:.2} nu0 {:.2} a/H {lam:>4}: C {:.12} m {:>3} (est {:.1e}) vs n \
+             {:>4} (est {:.1e}): abs {da:.2e}, rel {dr:.2e}",
+            m.mu_ratio,
+            m.nu1,
+            m.nu0,
+            g.compliance,
+            g.nodes,
+            g.error_estimate,
+            n.nodes,
+            n.error_estimate
+        );
+        worst_abs = worst_abs.max(da);
+        worst_rel = worst_rel.max(dr);
+        if dr.is_nan() || dr > limit {
+            failures.push(format!("{m:?} a/H {lam}: abs {da:.2e}, rel {dr:.2e}"));
+        }
+    }
+    println!("over all cases: max abs diff {worst_abs:.2e}, max rel diff {worst_rel:.2e}");
+    assert!(
+        failures.is_empty(),
+        "Galerkin and Nystrom differ by more than {limit:.0e} (max abs {worst_abs:.2e}, max rel \
+         {worst_rel:.2e}):\n{}",
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn galerkin_is_mindlin_at_zero_a_over_h_and_for_a_homogeneous_pair() {
+    let (mut worst_abs, mut worst_rel) = (0.0f64, 0.0f64);
+    for nu in [0.0, 0.28, 0.3, 0.45] {
+        let exact = (2.0 - nu) / 4.0;
+        let mut cases = vec![
+            (Materials::rigid_substrate(nu).unwrap(), 0.0),
+            (Materials::new(2.0, nu, 0.2).unwrap(), 0.0),
+        ];
+        for lam in [0.0, 1.0, 5.0, 20.0] {
+            cases.push((Materials::homogeneous(nu).unwrap(), lam));
+        }
+        for (m, lam) in cases {
+            let s = solve_tangential_galerkin(&m, lam, &TangentialOptions::default()).unwrap();
+            let da = (s.compliance - exact).abs();
+            let dr = da / exact;
+            worst_abs = worst_abs.max(da);
+            worst_rel = worst_rel.max(dr);
+            assert!(
+                dr < 1e-12,
+                "{m:?} a/H {lam}: {} vs {exact}: abs {da:.2e}, rel {dr:.2e}",
+                s.compliance
+            );
+            assert!(s.y.iter().all(|y| y.abs() < 1e-14), "Y must vanish");
+        }
+    }
+    println!("Mindlin: max abs {worst_abs:.2e}, max rel {worst_rel:.2e}");
+}
+
+#[test]
+fn galerkin_agrees_with_nystrom_on_table_3() {
+    let mut cases = Vec::new();
+    for (g, n1, n0) in [
+        (0.0, 0.3, 0.0),
+        (0.33, 0.33, 0.28),
+        (1.0, 0.28, 0.28),
+        (2.0, 0.3, 0.28),
+    ] {
+        let m = Materials::new(g, n1, n0).unwrap();
+        for lam in [0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 2.0, 3.0, 4.0, 5.0] {
+            cases.push((m, lam));
+        }
+    }
+    assert_eq!(cases.len(), 40);
+    compare(&cases, 1e-9);
+}
+
+#[test]
+fn galerkin_agrees_with_nystrom_off_the_paper() {
+    let mut cases = Vec::new();
+    for &g in &[0.0, 0.1, 10.0, 100.0] {
+        for &nu1 in &[0.0, 0.25, 0.45] {
+            for &lam in &[0.5, 7.0, 20.0] {
+                cases.push((Materials::new(g, nu1, 0.3).unwrap(), lam));
+            }
+        }
+    }
+    compare(&cases, 1e-9);
+}
+
+#[test]
+fn galerkin_solution_matches_nystrom_values_and_surface_shear() {
+    // the returned X, Y (and so the stresses) are the Galerkin expansions
+    let opts = TangentialOptions::default();
+    for (m, lam) in [
+        (Materials::rigid_substrate(0.3).unwrap(), 5.0),
+        (Materials::new(2.0, 0.3, 0.28).unwrap(), 1.0),
+    ] {
+        let g = solve_tangential_galerkin(&m, lam, &opts).unwrap();
+        let n = solve_tangential(&m, lam, &opts).unwrap();
+        let rho: Vec<f64> = (0..10).map(|k| k as f64 / 10.0).collect();
+        let sg = g.surface_shear(&rho);
+        let sn = n.surface_shear(&rho);
+        let worst = sg
+            .iter()
+            .zip(&sn)
+            .map(|(a, b)| {
+                (a.symmetric - b.symmetric)
+                    .abs()
+                    .max((a.asymmetric - b.asymmetric).abs())
+            })
+            .fold(0.0f64, f64::max);
+        println!("{m:?} a/H {lam}: surface shear max abs diff {worst:.2e}");
+        assert!(
+            worst < 1e-7,
+            "{m:?} a/H {lam}: surface shear max abs diff {worst:.2e}"
+        );
+    }
+}
+
+#[test]
+fn timing_of_one_solve_against_nystrom() {
+    // printed only (run with --nocapture); nothing is asserted about time
+    let opts = TangentialOptions::default();
+    for m in [
+        Materials::rigid_substrate(0.3).unwrap(),
+        Materials::new(2.0, 0.3, 0.28).unwrap(),
+    ] {
+        for lam in [1.0, 5.0, 20.0] {
+            // the kernel tables both solvers share (cached after the first build)
+            let t0 = Instant::now();
+            let _ = TangentialKernels::new(&LayeredBody::new(&m), lam, opts.beta_rule);
+            let tk = t0.elapsed();
+            let t0 = Instant::now();
+            let g = solve_tangential_galerkin(&m, lam, &opts).unwrap();
+            let tg = t0.elapsed();
+            let t0 = Instant::now();
+            let n = solve_tangential(&m, lam, &opts).unwrap();
+            let tn = t0.elapsed();
+            println!(
+                "Gamma {} a/H {lam}: kernel tables {:.1} ms; Galerkin {:.1} ms (m {}), Nystrom \
+                 {:.1} ms (n {}); rel diff {:.1e}",
+                m.mu_ratio,
+                tk.as_secs_f64() * 1e3,
+                tg.as_secs_f64() * 1e3,
+                g.nodes,
+                tn.as_secs_f64() * 1e3,
+                n.nodes,
+                (g.compliance - n.compliance).abs() / n.compliance
+            );
+        }
+    }
+}
+
+#[test]
+fn galerkin_fails_beyond_n_max_terms() {
+    let opts = TangentialOptions {
+        n_max: 32,
+        ..TangentialOptions::default()
+    };
+    let m = Materials::rigid_substrate(0.3).unwrap();
+    match solve_tangential_galerkin(&m, 20.0, &opts) {
+        Err(coated_contact::Error::NotConverged { .. }) => {}
+        other => panic!("expected NotConverged, got {other:?}"),
+    }
+}
+
+/// the estimate at tolerance 1e-5 against the true error (a Nystrom solve at 1e-12, same
+/// beta rule): it must be at most 1e-5 and not below the true error, unless the true error is
+/// below what the reference resolves, max(1e-13, its own estimate).
+#[test]
+fn galerkin_error_estimate_bounds_the_true_error_of_a_coarse_solve() {
+    let coarse = TangentialOptions {
+        tolerance: 1e-5,
+        ..TangentialOptions::default()
+    };
+    let fine = TangentialOptions {
+        tolerance: 1e-12,
+        ..TangentialOptions::default()
+    };
+    let mut failures = Vec::new();
+    for (m, lam) in [
+        (Materials::rigid_substrate(0.3).unwrap(), 1.0),
+        (Materials::rigid_substrate(0.45).unwrap(), 7.0),
+        (Materials::new(2.0, 0.3, 0.28).unwrap(), 2.0),
+        (Materials::new(0.33, 0.33, 0.28).unwrap(), 20.0),
+        (Materials::new(100.0, 0.0, 0.3).unwrap(), 0.5),
+    ] {
+        let c = solve_tangential_galerkin(&m, lam, &coarse).unwrap();
+        let f = solve_tangential(&m, lam, &fine).unwrap();
+        let true_err = (c.compliance - f.compliance).abs() / f.compliance;
+        let est = c.error_estimate;
+        let floor = 1e-13f64.max(f.error_estimate);
+        println!(
+            "{m:?} a/H {lam}: m {}, estimate {est:.2e}, true error {true_err:.2e}, reference \
+             floor {floor:.1e}",
+            c.nodes
+        );
+        if !(est <= 1e-5 && (true_err <= est || true_err < floor)) {
+            failures.push(format!(
+                "{m:?} a/H {lam}: estimate {est:.2e}, true error {true_err:.2e}"
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
