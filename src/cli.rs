@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 use crate::materials::{check_non_negative, Materials};
 use crate::normal::{solve_normal, solve_normal_galerkin, NormalOptions, NormalSolution};
 use crate::slip::{Approximation, SlipOptions, SlipProblem};
-use crate::tangential::{solve_tangential, TangentialOptions};
+use crate::tangential::{solve_tangential, solve_tangential_galerkin, TangentialOptions};
 
 /// command line.
 #[derive(Debug, Parser)]
@@ -97,8 +97,8 @@ pub struct CoefficientsArgs {
     /// the micro-slip approximation: soft (B, default) or stiff (A).
     #[arg(long = "approx", default_value = "soft")]
     pub approx: String,
-    /// discretisation of the normal problem: nystrom (default) or galerkin (Chebyshev-Galerkin).
-    /// The tangential and slip problems are solved by Nystrom in either case.
+    /// discretisation: nystrom (default) or galerkin (Chebyshev-Galerkin) for the normal and
+    /// the no-slip tangential problems; the slip problem is solved by Nystrom in either case.
     #[arg(long, default_value = "nystrom")]
     pub method: String,
     /// print one JSON object instead of a table.
@@ -270,7 +270,11 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
             tolerance,
             ..TangentialOptions::default()
         };
-        let t = solve_tangential(&materials, a_over_h, &o)?;
+        let t = if args.method.trim().eq_ignore_ascii_case("galerkin") {
+            solve_tangential_galerkin(&materials, a_over_h, &o)?
+        } else {
+            solve_tangential(&materials, a_over_h, &o)?
+        };
         finite_check("tangential compliance", t.compliance)?;
         Some(t)
     } else {

@@ -299,6 +299,7 @@ fn galerkin_method_gives_the_same_coefficients() {
         "0.2",
         "--a-over-h",
         "3.3",
+        "--tangential",
         "--json",
     ];
     let (_, a, _) = run(&args);
@@ -311,6 +312,11 @@ fn galerkin_method_gives_the_same_coefficients() {
         serde_json::from_str(&b).unwrap(),
     );
     assert_eq!(b["normal"]["method"], "galerkin");
+    let (x, y) = (
+        a["tangential"]["compliance"].as_f64().unwrap(),
+        b["tangential"]["compliance"].as_f64().unwrap(),
+    );
+    assert!((x - y).abs() < 1e-9 * x, "compliance: nystrom {x} galerkin {y}");
     for k in ["c1", "c2", "c3"] {
         let (x, y) = (
             a["normal"][k].as_f64().unwrap(),
