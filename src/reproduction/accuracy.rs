@@ -1,0 +1,163 @@
+//! the cost study: error against time for both discretisations.
+
+use super::*;
+
+/// the cases of the cost study: (label, materials, a/H).
+pub fn accuracy_cases() -> Vec<(String, Materials, f64)> {
+    let rigid = Materials::rigid_substrate(0.3).expect("valid");
+    let hard = Materials::new(2.0, 0.3, 0.28).expect("valid");
+    vec![
+        ("rigid, a/H = 0.2".to_string(), rigid, 0.2),
+        ("rigid, a/H = 5".to_string(), rigid, 5.0),
+        ("rigid, a/H = 20".to_string(), rigid, 20.0),
+        ("Gamma = 2, a/H = 5".to_string(), hard, 5.0),
+        ("Gamma = 2, a/H = 20".to_string(), hard, 20.0),
+    ]
+}
+
+/// one point of the cost study.
+#[derive(Debug, Clone)]
+pub struct CostPoint {
+    /// the case.
+    pub case: String,
+    /// the method.
+    pub method: Method,
+    /// resolution (half-range nodes or Chebyshev terms).
+    pub n: usize,
+    /// largest relative error of $C_1, C_2, C_3$ against the reference.
+    pub error: f64,
+    /// median wall time of a cold solve (transform included), seconds.
+    pub seconds: f64,
+}
+
+/// `reproduce_accuracy`: error against time for both methods over a sweep of resolutions,
+/// cold solves (the transform cache is cleared before each), the reference a Nystrom solve at
+/// tolerance 1e-12 with the refined beta rule. Writes `accuracy_vs_time.csv` and `.svg` and
+/// prints the cheapest resolution reaching 1e-8 and 1e-12 for each case and method.
+pub fn accuracy_study(out: &Path) -> Result<Vec<String>> {
+    use crate::transform::cache;
+    let mut points = Vec::new();
+    let mut findings = Vec::new();
+    for (label, m, lam) in accuracy_cases() {
+        let reference = solve_normal(
+            &m,
+            lam,
+            &NormalOptions {
+                tolerance: 1e-12,
+                beta_rule: BetaRule::refined(),
+                ..NormalOptions::default()
+            },
+        )?;
+        let r = [reference.c1, reference.c2, reference.c3];
+        for method in [Method::Nystrom, Method::Galerkin] {
+            let top = (12.0 * lam).ceil() as usize + 32;
+            let mut n = 2usize;
+            let mut best8: Option<(usize, f64)> = None;
+            let mut best12: Option<(usize, f64)> = None;
+            while n <= top {
+                let mut times = Vec::new();
+                let mut c = [f64::NAN; 3];
+                for _ in 0..3 {
+                    cache::clear();
+                    let t = std::time::Instant::now();
+                    match coefficients_at_resolution(&m, lam, n, method, BetaRule::default()) {
+                        Ok(v) => c = v,
+                        Err(_) => c = [f64::NAN; 3],
+                    }
+                    times.push(t.elapsed().as_secs_f64());
+                }
+                times.sort_by(f64::total_cmp);
+                let error =
+                    (0..3)
+                        .map(|k| (c[k] - r[k]).abs() / r[k].abs())
+                        .fold(
+                            0.0f64,
+                            |a, b| if b.is_nan() { f64::INFINITY } else { a.max(b) },
+                        );
+                let seconds = times[1];
+                if error <= 1e-8 && best8.is_none() {
+                    best8 = Some((n, seconds));
+                }
+                if error <= 1e-12 && best12.is_none() {
+                    best12 = Some((n, seconds));
+                }
+                points.push(CostPoint {
+                    case: label.clone(),
+                    method,
+                    n,
+                    error,
+                    seconds,
+                });
+                n = if n < 8 { n + 2 } else { n * 3 / 2 };
+            }
+            let fmt = |b: Option<(usize, f64)>| {
+                b.map_or("not reached".to_string(), |(n, s)| {
+                    format!("n = {n} in {:.3} ms", s * 1e3)
+                })
+            };
+            findings.push(format!(
+                "{label}, {}: error <= 1e-8 at {}; <= 1e-12 at {}",
+                method.name(),
+                fmt(best8),
+                fmt(best12)
+            ));
+        }
+    }
+    let rows: Vec<Vec<f64>> = points
+        .iter()
+        .map(|p| {
+            let case = accuracy_cases()
+                .iter()
+                .position(|c| c.0 == p.case)
+                .unwrap_or(0) as f64;
+            let method = if p.method == Method::Nystrom {
+                0.0
+            } else {
+                1.0
+            };
+            vec![case, method, p.n as f64, p.error, p.seconds]
+        })
+        .collect();
+    write_csv(
+        &out.join("accuracy_vs_time.csv"),
+        &[
+            "case_index",
+            "method_0_nystrom_1_galerkin",
+            "n",
+            "max_rel_error",
+            "seconds",
+        ],
+        &rows,
+    )?;
+    let mut curves = Vec::new();
+    for (label, _, _) in accuracy_cases() {
+        for method in [Method::Nystrom, Method::Galerkin] {
+            curves.push(Curve {
+                label: format!("{label}, {}", method.name()),
+                points: points
+                    .iter()
+                    .filter(|p| p.case == label && p.method == method)
+                    .map(|p| (p.seconds * 1e3, p.error.max(1e-16)))
+                    .collect(),
+                dashed: method == Method::Galerkin,
+            });
+        }
+    }
+    Chart {
+        title: "what accuracy costs: normal contact, cold solves",
+        x_label: "time per solve (ms)",
+        y_label: "max relative error of C1, C2, C3",
+        x_scale: Scale::Log10,
+        y_scale: Scale::Log10,
+        curves,
+        markers: vec![],
+    }
+    .write_svg(&out.join("accuracy_vs_time.svg"))?;
+    let cases: Vec<String> = accuracy_cases()
+        .iter()
+        .enumerate()
+        .map(|(i, c)| format!("{i} = {}", c.0))
+        .collect();
+    findings.push(format!("case_index in the CSV: {}", cases.join("; ")));
+    Ok(findings)
+}
