@@ -25,6 +25,8 @@
 //! Cattaneo-Mindlin, $P_x/(fP_z) = 1 - \gamma^3$. Derivation:
 //! `docs/derivation/tangential/DERIVATION.md`, section 10.
 
+mod galerkin;
 mod solve;
 
+pub use galerkin::{solve_slip_galerkin, solve_slip_galerkin_with, SlipGalerkinOptions};
 pub use solve::{Approximation, LoadState, SlipOptions, SlipProblem, SlipSolution, STICK_RANGE};

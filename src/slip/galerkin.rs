@@ -1,0 +1,502 @@
+//! a Chebyshev-Galerkin solution of the micro-slip equations, independent of the Nystrom
+//! discretisation of [`SlipProblem::solve`] (it shares only the normal solution, the kernels
+//! of [`TangentialKernels`] and the linear solve with its residual check).
+//!
+//! # the method
+//! in the stick circle, with $u = \sigma/\gamma$,
+//! $X_1(\gamma u) = \sum_{j<m} a_jT_{2j}(u)$ and $\Psi_1(\gamma u) = u^2\sum_{j<m} b_jT_{2j}(u)$
+//! (so $\Psi_1 = O(\sigma^2)$ exactly and $\int_0^\gamma\Psi_1/\tau^2$ is finite). The
+//! stick-circle equations (41a,b) (those of [`SlipProblem::solve`]: the no-slip equations on
+//! $0 < \sigma < \gamma$ with the annulus parts $X_1 = -2f\Phi_0$, $\Psi_1 = \delta t^2\Phi_0$
+//! as known shapes times the unknowns $f$, $\delta$) are even in $u$ and are made orthogonal to
+//! $T_{2i}$, $i < m$, in $\int_{-1}^1 uv\,(1-s^2)^{-1/2}ds$, each projection divided by
+//! $d_i = \langle T_{2i}, T_{2i}\rangle$. The stick-circle double integrals use Gauss-Chebyshev
+//! in $s$ and Fejér's first rule in $v$ (sizes as in [`crate::tangential`]'s Galerkin solver,
+//! at the effective $\lambda\gamma$); the annulus integrals a Gauss-Legendre rule on panels of
+//! $[\gamma, 1]$ doubling in width from $\gamma$ and no wider than $1/\lambda$; the Volterra
+//! term is exact ($V_{ij}$ in closed form). The auxiliary conditions are the expansions at
+//! $u = 1$: (42a) $\sum_ja_j + 2f\Phi_0(\gamma) = 0$, (42b) $\sum_jb_j - \delta\gamma^2\Phi_0(\gamma) = 0$.
+//! Soft approximation: $b = 0$, $\delta = 0$, $m + 1$ unknowns ($a$, $f$); stiff: $2m + 2$.
+//!
+//! # outputs
+//! as for the Nystrom solver, with the stick-circle integrals exact for the expansions:
+//! $\int_0^\gamma X_1 = \gamma\sum_ja_j/(1-4j^2)$, $\int_0^\gamma\Psi_1/\tau^2 = \gamma^{-1}\sum_j b_j/(1-4j^2)$,
+//! $\Psi_1(\gamma) = \sum_jb_j$, $\int_0^\gamma X_1'/\tau = \gamma^{-1}\int_0^1\sum_ja_jT_{2j}'(u)/u\,du$
+//! (Gauss-Legendre, exact for the polynomial).
+//!
+//! # accuracy control
+//! $m$ starts at $\max(m_{\rm start}, \lceil4\lambda\gamma\rceil)$ and is doubled (the annulus
+//! rule refined with it) until the outputs of $m$ and $2m$ agree to the tolerance (relative;
+//! $\delta/f$ absolute) and the trailing coefficients of the $2m$ solution,
+//! $\max_{j\ge2m-3}(|a_j|,|b_j|)/\sum_j(|a_j|+|b_j|)$, are below it; the estimate is the larger.
+//! More than $m_{\rm max}$ terms fail with [`Error::NotConverged`]. The default tolerance,
+//! $10^{-9}$, is that of [`super::SlipOptions::default`].
+
+use std::f64::consts::PI;
+
+use faer::Mat;
+
+use super::solve::{Approximation, SlipProblem, SlipSolution};
+use crate::error::{Error, Result};
+use crate::fredholm::nystrom::solve_system;
+use crate::kernels::LayeredBody;
+use crate::quadrature::gauss_legendre_on;
+use crate::tangential::TangentialKernels;
+use crate::transform::BetaRule;
+
+/// accuracy controls of [`solve_slip_galerkin_with`].
+#[derive(Debug, Clone, Copy)]
+pub struct SlipGalerkinOptions {
+    /// target accuracy of the outputs (relative; $\delta/f$ absolute).
+    pub tolerance: f64,
+    /// first number of Chebyshev terms per unknown.
+    pub m_start: usize,
+    /// largest number of terms tried.
+    pub m_max: usize,
+    /// the $\beta$ rule of the kernel transforms (should be that of the problem).
+    pub beta_rule: BetaRule,
+}
+
+impl Default for SlipGalerkinOptions {
+    fn default() -> Self {
+        SlipGalerkinOptions {
+            tolerance: 1e-9,
+            m_start: 8,
+            m_max: 512,
+            beta_rule: BetaRule::default(),
+        }
+    }
+}
+
+struct Level {
+    px_over_f_pz: f64,
+    delta_mu1_a_over_px: f64,
+    center: f64,
+    delta_over_f: f64,
+    tail: f64,
+}
+
+fn even(n: usize) -> usize {
+    n + n % 2
+}
+
+/// positive half of Fejér's first rule with `n` (even) nodes on $[-1, 1]$ (angles, weights
+/// standing for the pairs $\pm t_l$).
+fn fejer_half(n: usize) -> (Vec<f64>, Vec<f64>) {
+    let half = n / 2;
+    let mut theta = Vec::with_capacity(half);
+    let mut w = Vec::with_capacity(half);
+    for l in 0..half {
+        let th = (2 * l + 1) as f64 * PI / (2 * n) as f64;
+        let s: f64 = (1..=half)
+            .map(|j| {
+                let jf = j as f64;
+                (2.0 * jf * th).cos() / (4.0 * jf * jf - 1.0)
+            })
+            .sum();
+        theta.push(th);
+        w.push(2.0 / n as f64 * (1.0 - 2.0 * s));
+    }
+    (theta, w)
+}
+
+/// $V_{ij}$: the $T_{2i}$ coefficient of $u^{-1}\int_0^u T_{2j}$.
+fn volterra_coefficients(m: usize) -> Mat<f64> {
+    Mat::<f64>::from_fn(m, m, |i, j| {
+        if i > j {
+            0.0
+        } else if j == 0 {
+            1.0
+        } else if i == j {
+            1.0 / (2 * j + 1) as f64
+        } else {
+            let jf = j as f64;
+            let sign = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
+            let e = if i == 0 { 1.0 } else { 2.0 };
+            sign * e * 2.0 * jf / (4.0 * jf * jf - 1.0)
+        }
+    })
+}
+
+/// $\int_0^1 T_{2j}'(u)/u\,du$ for $j < m$ (Gauss-Legendre, exact: the integrand is an even
+/// polynomial of degree $2j - 2$; $T_n' = nU_{n-1}$).
+fn derivative_over_u_integrals(m: usize) -> Vec<f64> {
+    let (x, w) = gauss_legendre_on(2 * m + 8, 0.0, 1.0);
+    let mut out = vec![0.0; m];
+    for (&u, &wu) in x.iter().zip(&w) {
+        // U_0 .. U_{2m}
+        let mut uk = vec![0.0; 2 * m + 1];
+        uk[0] = 1.0;
+        if uk.len() > 1 {
+            uk[1] = 2.0 * u;
+        }
+        for k in 2..uk.len() {
+            uk[k] = 2.0 * u * uk[k - 1] - uk[k - 2];
+        }
+        for (j, o) in out.iter_mut().enumerate().skip(1) {
+            *o += wu * (2 * j) as f64 * uk[2 * j - 1] / u;
+        }
+    }
+    out
+}
+
+/// the annulus rule on $[\gamma, 1]$: panels doubling in width from $\gamma$, split to widths
+/// $\le 1/\lambda$, `per_panel` Gauss points each.
+fn annulus_rule(gamma: f64, lambda: f64, per_panel: usize) -> (Vec<f64>, Vec<f64>) {
+    let mut breaks = vec![gamma];
+    while breaks.last().copied().unwrap_or(1.0) * 2.0 < 1.0 {
+        let b = breaks.last().copied().unwrap_or(1.0) * 2.0;
+        breaks.push(b);
+    }
+    if breaks.len() > 1 && 1.0 - breaks.last().copied().unwrap_or(0.0) < 0.5 * gamma {
+        breaks.pop();
+    }
+    breaks.push(1.0);
+    let wmax = if lambda > 1.0 { 1.0 / lambda } else { 1.0 };
+    let (mut t, mut w) = (Vec::new(), Vec::new());
+    for p in breaks.windows(2) {
+        let pieces = ((p[1] - p[0]) / wmax).ceil().max(1.0) as usize;
+        let h = (p[1] - p[0]) / pieces as f64;
+        for k in 0..pieces {
+            let a = p[0] + k as f64 * h;
+            let (x, v) = gauss_legendre_on(per_panel, a, a + h);
+            t.extend(x);
+            w.extend(v);
+        }
+    }
+    (t, w)
+}
+
+/// the kernels of a problem, rebuilt from its public data (the transform cache makes this
+/// cheap); `None` for a homogeneous pair or $\lambda = 0$.
+fn kernels_of(problem: &SlipProblem, beta_rule: BetaRule) -> Option<TangentialKernels> {
+    let n = problem.normal();
+    if n.a_over_h == 0.0 || n.materials.is_homogeneous() {
+        None
+    } else {
+        Some(TangentialKernels::new(
+            &LayeredBody::new(&n.materials),
+            n.a_over_h,
+            beta_rule,
+        ))
+    }
+}
+
+/// the four weighted kernels $(K_{xx}, K_{xy}, K_{yx}, K_{yy})$ of (41a,b) at $(p, q)$ (with
+/// the factor $2/\pi$; `need_all = false` computes $K_{xx}$ only).
+fn kernel4(k: &TangentialKernels, nu: f64, p: f64, q: f64, need_all: bool) -> [f64; 4] {
+    let c_nu = 2.0 * (1.0 - nu) / (2.0 - nu);
+    let two_pi = 2.0 / PI;
+    if need_all {
+        let [(cl, ct), (ql, qt), (bl, bt), (dl, dt)] = k.all(p, q);
+        [
+            two_pi * ((1.0 - nu) * cl + ct),
+            -two_pi * c_nu * (ql - qt),
+            -two_pi * ((1.0 - nu) * bl - bt),
+            two_pi * c_nu * (dl + dt),
+        ]
+    } else {
+        let (cl, ct) = k.c(p, q);
+        [two_pi * ((1.0 - nu) * cl + ct), 0.0, 0.0, 0.0]
+    }
+}
+
+fn solve_level(
+    problem: &SlipProblem,
+    kernels: Option<&TangentialKernels>,
+    gamma: f64,
+    approx: Approximation,
+    m: usize,
+) -> Result<Level> {
+    let normal = problem.normal();
+    let nu = normal.materials.nu1;
+    let lam = normal.a_over_h;
+    let eps = nu / (2.0 - nu);
+    let stiff = approx == Approximation::Stiff;
+    let lg = lam * gamma;
+    // quadrature sizes on [-1, 1] (the Psi basis has degree 2m)
+    let log_rho = (2.0 / lg).asinh();
+    let ns = even(m + 1 + (20.0 / log_rho).ceil() as usize + 16);
+    let nt = even(2 * (m + 1) + (40.0 / log_rho).ceil() as usize + 16);
+    let theta_s: Vec<f64> = (0..ns / 2)
+        .map(|k| (2 * k + 1) as f64 * PI / (2 * ns) as f64)
+        .collect();
+    let s: Vec<f64> = theta_s.iter().map(|t| t.cos()).collect();
+    let ws = 2.0 * PI / ns as f64;
+    let (theta_t, wt) = fejer_half(nt);
+    let v: Vec<f64> = theta_t.iter().map(|t| t.cos()).collect();
+    let (hs, ht) = (ns / 2, nt / 2);
+    // projection rows: A[k][i] = ws T_{2i}(s_k) / d_i
+    let proj = Mat::<f64>::from_fn(m, hs, |i, k| {
+        let d = if i == 0 { PI } else { 0.5 * PI };
+        ws * (2.0 * i as f64 * theta_s[k]).cos() / d
+    });
+    // annulus rule and the Copson function
+    let per_panel = 16 + m / 4;
+    let (ta, wa) = annulus_rule(gamma, lam, per_panel);
+    let phi = |x: f64| normal.copson(x);
+    let phi_a: Vec<f64> = ta.iter().map(|&x| phi(x)).collect();
+    let phi_g = phi(gamma);
+
+    let nunk = if stiff { 2 * m + 2 } else { m + 1 };
+    let (fcol, dcol) = if stiff {
+        (2 * m, 2 * m + 1)
+    } else {
+        (m, usize::MAX)
+    };
+    let neq_x = m;
+    let mut g = Mat::<f64>::zeros(nunk, nunk);
+    let mut rhs = Mat::<f64>::zeros(nunk, 1);
+    let c0 = -4.0 * (2.0 / PI).sqrt();
+    // local terms
+    for i in 0..m {
+        g[(i, i)] += 2.0 - nu;
+    }
+    rhs[(0, 0)] = c0;
+    if stiff {
+        let vv = volterra_coefficients(m);
+        // projection of u^2 T_{2j} onto T_{2i} (closed form: u^2 T_{2j} =
+        // T_{2j}/2 + (T_{2j+2} + T_{|2j-2|})/4; a quadrature would alias at degree 4m)
+        let mpsi = Mat::<f64>::from_fn(m, m, |i, j| {
+            if i == j {
+                0.5
+            } else if i == j + 1 {
+                if j == 0 {
+                    0.5
+                } else {
+                    0.25
+                }
+            } else if i + 1 == j {
+                0.25
+            } else {
+                0.0
+            }
+        });
+        let cy = 4.0 * (1.0 - nu) / (2.0 - nu);
+        for i in 0..m {
+            let r = neq_x + i;
+            g[(r, i)] -= nu;
+            for j in 0..m {
+                g[(r, j)] += nu * vv[(i, j)];
+                g[(r, m + j)] += cy * mpsi[(i, j)];
+            }
+        }
+    }
+    if let Some(k) = kernels {
+        let nk = if stiff { 4 } else { 1 };
+        // stick-circle kernel tables at (lambda gamma s_k, lambda gamma v_l)
+        let mut tab: Vec<Mat<f64>> = (0..nk).map(|_| Mat::<f64>::zeros(hs, ht)).collect();
+        // annulus integrals per s node: [K f_shape, K d_shape] for each kernel
+        let mut ann_f: Vec<Vec<f64>> = vec![vec![0.0; hs]; nk];
+        let mut ann_d: Vec<Vec<f64>> = vec![vec![0.0; hs]; nk];
+        for kk in 0..hs {
+            let p = lg * s[kk];
+            for l in 0..ht {
+                let q = lg * v[l];
+                let kv = kernel4(k, nu, p, q, stiff);
+                for (c, t) in tab.iter_mut().enumerate() {
+                    t[(kk, l)] = kv[c];
+                }
+            }
+            for l in 0..ta.len() {
+                let q = lam * ta[l];
+                let kv = kernel4(k, nu, p, q, stiff);
+                let wf = lam * wa[l] * (-2.0 * phi_a[l]);
+                let wd = lam * wa[l] * ta[l] * ta[l] * phi_a[l];
+                for c in 0..nk {
+                    ann_f[c][kk] += kv[c] * wf;
+                    ann_d[c][kk] += kv[c] * wd;
+                }
+            }
+        }
+        // columns: lambda gamma wt_l T_{2j}(v_l) (X) and lambda gamma wt_l v_l^2 T_{2j}(v_l) (Psi)
+        let bx = Mat::<f64>::from_fn(ht, m, |l, j| {
+            lg * wt[l] * (2.0 * j as f64 * theta_t[l]).cos()
+        });
+        let kxx = &proj * (&tab[0] * &bx);
+        for i in 0..m {
+            for j in 0..m {
+                g[(i, j)] += kxx[(i, j)];
+            }
+            g[(i, fcol)] += (0..hs).map(|kk| proj[(i, kk)] * ann_f[0][kk]).sum::<f64>();
+        }
+        if stiff {
+            let bp = Mat::<f64>::from_fn(ht, m, |l, j| {
+                lg * wt[l] * v[l] * v[l] * (2.0 * j as f64 * theta_t[l]).cos()
+            });
+            let kxy = &proj * (&tab[1] * &bp);
+            let kyx = &proj * (&tab[2] * &bx);
+            let kyy = &proj * (&tab[3] * &bp);
+            let pr = |c: &[f64], i: usize| (0..hs).map(|kk| proj[(i, kk)] * c[kk]).sum::<f64>();
+            for i in 0..m {
+                let r = neq_x + i;
+                for j in 0..m {
+                    g[(i, m + j)] += kxy[(i, j)];
+                    g[(r, j)] += kyx[(i, j)];
+                    g[(r, m + j)] += kyy[(i, j)];
+                }
+                g[(i, dcol)] += pr(&ann_d[1], i);
+                g[(r, fcol)] += pr(&ann_f[2], i);
+                g[(r, dcol)] += pr(&ann_d[3], i);
+            }
+        }
+    }
+    // (42a), (42b) at u = 1
+    let row_a = if stiff { 2 * m } else { m };
+    for j in 0..m {
+        g[(row_a, j)] = 1.0;
+    }
+    g[(row_a, fcol)] = 2.0 * phi_g;
+    if stiff {
+        for j in 0..m {
+            g[(row_a + 1, m + j)] = 1.0;
+        }
+        g[(row_a + 1, dcol)] = -gamma * gamma * phi_g;
+    }
+    let what = if stiff {
+        "micro-slip Galerkin (stiff) system"
+    } else {
+        "micro-slip Galerkin (soft) system"
+    };
+    let z = solve_system(what, &g, &rhs)?;
+    let a: Vec<f64> = (0..m).map(|j| z[(j, 0)]).collect();
+    let b: Vec<f64> = if stiff {
+        (0..m).map(|j| z[(m + j, 0)]).collect()
+    } else {
+        vec![0.0; m]
+    };
+    let f = z[(fcol, 0)];
+    let delta = if stiff { z[(dcol, 0)] } else { 0.0 };
+
+    // outputs
+    let cheb_int = |c: &[f64]| -> f64 {
+        c.iter()
+            .enumerate()
+            .map(|(j, cj)| cj / (1.0 - 4.0 * (j * j) as f64))
+            .sum()
+    };
+    let int_x1 = gamma * cheb_int(&a);
+    let int_phi_annulus: f64 = phi_a.iter().zip(&wa).map(|(p, w)| p * w).sum();
+    let px = -(2.0 * PI).sqrt() * (int_x1 - 2.0 * f * int_phi_annulus);
+    let pz = 4.0 * (PI / 2.0).sqrt() * normal.copson_integral();
+    let dints = derivative_over_u_integrals(m);
+    let i_x: f64 = a.iter().zip(&dints).map(|(a, d)| a * d).sum::<f64>() / gamma;
+    let i_phi = -phi_g / gamma
+        + ta.iter()
+            .zip(&wa)
+            .zip(&phi_a)
+            .map(|((t, w), p)| w * p / (t * t))
+            .sum::<f64>();
+    let psi_g: f64 = b.iter().sum();
+    let i_psi = 2.0 * cheb_int(&b) / gamma + psi_g / gamma;
+    let i_phi3 = -gamma * phi_g + 2.0 * int_phi_annulus;
+    let tau0 = -(i_x - 2.0 * f * i_phi + eps * i_psi + eps * delta * i_phi3) / (2.0 * PI).sqrt();
+    let scale: f64 = a.iter().chain(&b).map(|x| x.abs()).sum();
+    let from = m.saturating_sub(3);
+    let tail = a[from..]
+        .iter()
+        .chain(&b[from..])
+        .fold(0.0f64, |t, x| t.max(x.abs()))
+        / scale.max(f64::MIN_POSITIVE);
+    let out = Level {
+        px_over_f_pz: px / (f * pz),
+        delta_mu1_a_over_px: 1.0 / px,
+        center: tau0 * PI / px,
+        delta_over_f: delta / f,
+        tail,
+    };
+    for x in [
+        out.px_over_f_pz,
+        out.delta_mu1_a_over_px,
+        out.center,
+        out.delta_over_f,
+    ] {
+        if !x.is_finite() {
+            return Err(Error::not_converged(
+                "micro-slip Galerkin solution",
+                "a non-finite output",
+            ));
+        }
+    }
+    Ok(out)
+}
+
+/// solves the micro-slip problem at the stick ratio $\gamma = c/a \in (0, 1)$ by the
+/// Chebyshev-Galerkin method of the module doc with [`SlipGalerkinOptions::default`].
+/// `nodes` of the result is the final number $m$ of Chebyshev terms per unknown.
+pub fn solve_slip_galerkin(
+    problem: &SlipProblem,
+    stick_ratio: f64,
+    approximation: Approximation,
+) -> Result<SlipSolution> {
+    solve_slip_galerkin_with(
+        problem,
+        stick_ratio,
+        approximation,
+        &SlipGalerkinOptions::default(),
+    )
+}
+
+/// [`solve_slip_galerkin`] with explicit accuracy controls.
+pub fn solve_slip_galerkin_with(
+    problem: &SlipProblem,
+    stick_ratio: f64,
+    approximation: Approximation,
+    options: &SlipGalerkinOptions,
+) -> Result<SlipSolution> {
+    if !(stick_ratio.is_finite() && stick_ratio > 0.0 && stick_ratio < 1.0) {
+        return Err(Error::invalid(
+            "stick_ratio",
+            stick_ratio,
+            "a number strictly between 0 and 1",
+        ));
+    }
+    let kernels = kernels_of(problem, options.beta_rule);
+    let lam = problem.normal().a_over_h;
+    let mut m = options
+        .m_start
+        .max(2)
+        .max((4.0 * lam * stick_ratio).ceil() as usize);
+    let mut coarse = solve_level(problem, kernels.as_ref(), stick_ratio, approximation, m)?;
+    loop {
+        let fine_m = 2 * m;
+        if fine_m > options.m_max {
+            return Err(Error::not_converged(
+                "micro-slip Galerkin solution",
+                format!(
+                    "no agreement to {:.0e} up to {} Chebyshev terms (c/a = {stick_ratio})",
+                    options.tolerance, options.m_max
+                ),
+            ));
+        }
+        let fine = solve_level(
+            problem,
+            kernels.as_ref(),
+            stick_ratio,
+            approximation,
+            fine_m,
+        )?;
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
+        let mut est = rel(coarse.px_over_f_pz, fine.px_over_f_pz)
+            .max(rel(coarse.delta_mu1_a_over_px, fine.delta_mu1_a_over_px))
+            .max(rel(coarse.center, fine.center))
+            .max(fine.tail);
+        if approximation == Approximation::Stiff {
+            est = est.max((coarse.delta_over_f - fine.delta_over_f).abs());
+        }
+        if est <= options.tolerance {
+            return Ok(SlipSolution {
+                stick_ratio,
+                approximation,
+                px_over_f_pz: fine.px_over_f_pz,
+                delta_mu1_a_over_px: fine.delta_mu1_a_over_px,
+                center_symmetric_shear: fine.center,
+                delta_over_f: fine.delta_over_f,
+                error_estimate: est,
+                nodes: fine_m,
+            });
+        }
+        coarse = fine;
+        m = fine_m;
+    }
+}
