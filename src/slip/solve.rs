@@ -61,7 +61,7 @@ impl Default for SlipOptions {
     fn default() -> Self {
         SlipOptions {
             tolerance: 1e-9,
-            n_start: 16,
+            n_start: 12,
             n_max: 512,
             beta_rule: BetaRule::default(),
         }
