@@ -316,7 +316,10 @@ fn galerkin_method_gives_the_same_coefficients() {
         a["tangential"]["compliance"].as_f64().unwrap(),
         b["tangential"]["compliance"].as_f64().unwrap(),
     );
-    assert!((x - y).abs() < 1e-9 * x, "compliance: nystrom {x} galerkin {y}");
+    assert!(
+        (x - y).abs() < 1e-9 * x,
+        "compliance: nystrom {x} galerkin {y}"
+    );
     for k in ["c1", "c2", "c3"] {
         let (x, y) = (
             a["normal"][k].as_f64().unwrap(),

@@ -292,10 +292,16 @@ fn tiny_and_zero_tangential_loads_are_full_stick() {
 
 #[test]
 fn a_contact_large_against_the_radius_is_flagged() {
-    let big = LAYERED.replace("normal = 50.0", "normal = 2e5").replace("thickness = 20e-6", "thickness = 1e-3");
+    let big = LAYERED
+        .replace("normal = 50.0", "normal = 2e5")
+        .replace("thickness = 20e-6", "thickness = 1e-3");
     let r = solve_scene(&scene(&big), &tmp(), "w").unwrap();
     assert!(r.contact_radius / 0.005 > 0.1);
-    assert!(r.warnings.iter().any(|w| w.contains("a/R")), "{:?}", r.warnings);
+    assert!(
+        r.warnings.iter().any(|w| w.contains("a/R")),
+        "{:?}",
+        r.warnings
+    );
     let small = solve_scene(&scene(LAYERED), &tmp(), "w").unwrap();
     assert!(small.warnings.is_empty());
 }

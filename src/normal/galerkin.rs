@@ -53,6 +53,7 @@ use std::f64::consts::PI;
 use faer::Mat;
 
 use crate::error::{Error, Result};
+use crate::fredholm::chebyshev::{fejer_half_nodes, quadrature_sizes};
 use crate::fredholm::nystrom::solve_system;
 use crate::kernels::LayeredBody;
 use crate::materials::{check_non_negative, Materials};
@@ -71,20 +72,6 @@ pub(crate) struct Level {
     pub(crate) integral_g: f64,
     /// trailing coefficients of $G$ relative to $\sum|c_j|$.
     pub(crate) tail: f64,
-}
-
-/// the next even number $\ge n$.
-fn even(n: usize) -> usize {
-    n + n % 2
-}
-
-/// the quadrature sizes $(N_s, N_t)$ on $[-1, 1]$ for `m` unknowns at $\lambda$ (see the
-/// module doc).
-fn quadrature_sizes(lambda: f64, m: usize) -> (usize, usize) {
-    let log_rho = (2.0 / lambda).asinh();
-    let ns = m + (20.0 / log_rho).ceil() as usize + 16;
-    let nt = 2 * m + (40.0 / log_rho).ceil() as usize + 16;
-    (even(ns), even(nt))
 }
 
 /// $\ln\rho$ of the Bernstein ellipse of $[-1, 1]$ through $z = x + iy$.
@@ -109,28 +96,6 @@ fn sample_degree(lambda: f64, m: usize) -> usize {
     (m as f64 * ratio).ceil() as usize + 16
 }
 
-/// the positive half of Fejér's first rule with `n` (even) nodes on $[-1, 1]$: nodes
-/// $\cos\theta_l$, $\theta_l = (2l+1)\pi/(2n)$, $l < n/2$, and weights
-/// $\frac2n\big[1 - 2\sum_{j=1}^{n/2}\cos(2j\theta_l)/(4j^2-1)\big]$ (the rule integrates the
-/// interpolant at the Chebyshev points exactly; each weight stands for the pair $\pm t_l$).
-fn fejer_half(n: usize) -> (Vec<f64>, Vec<f64>) {
-    let half = n / 2;
-    let mut t = Vec::with_capacity(half);
-    let mut w = Vec::with_capacity(half);
-    for l in 0..half {
-        let theta = (2 * l + 1) as f64 * PI / (2 * n) as f64;
-        let s: f64 = (1..=half)
-            .map(|j| {
-                let jf = j as f64;
-                (2.0 * jf * theta).cos() / (4.0 * jf * jf - 1.0)
-            })
-            .sum();
-        t.push(theta.cos());
-        w.push(2.0 / n as f64 * (1.0 - 2.0 * s));
-    }
-    (t, w)
-}
-
 /// the Galerkin matrix $I + \frac{\lambda}{\pi}D^{-1}K$ for `m` unknowns.
 fn galerkin_matrix(lambda: f64, transform: Option<&CosineTransform>, m: usize) -> Mat<f64> {
     let Some(tr) = transform else {
@@ -143,7 +108,7 @@ fn galerkin_matrix(lambda: f64, transform: Option<&CosineTransform>, m: usize) -
         .map(|k| (2 * k + 1) as f64 * PI / (2 * ns) as f64)
         .collect();
     let ws = 2.0 * PI / ns as f64;
-    let (t, wt) = fejer_half(nt);
+    let (t, wt) = fejer_half_nodes(nt);
     let theta_t: Vec<f64> = (0..nt / 2)
         .map(|l| (2 * l + 1) as f64 * PI / (2 * nt) as f64)
         .collect();
@@ -227,7 +192,7 @@ pub(crate) fn solve_level(
     let (t, wg) = match transform {
         Some(_) => {
             let (_, nt) = quadrature_sizes(lambda, m);
-            let (t, wt) = fejer_half(nt);
+            let (t, wt) = fejer_half_nodes(nt);
             let wg: Vec<f64> = (0..nt / 2)
                 .map(|l| {
                     // T_{2j}(cos theta) = cos(2 j theta)
@@ -343,7 +308,7 @@ mod tests {
 
     #[test]
     fn fejer_rule_integrates_polynomials_and_analytic_functions() {
-        let (t, w) = fejer_half(20);
+        let (t, w) = fejer_half_nodes(20);
         // even monomials: int_{-1}^1 t^{2k} = 2/(2k+1), exact for degree < 20
         for k in 0..10i32 {
             let q: f64 = t
@@ -354,7 +319,7 @@ mod tests {
             let exact = 2.0 / (2 * k + 1) as f64;
             assert!((q - exact).abs() < 1e-14, "t^{}: {q} vs {exact}", 2 * k);
         }
-        let (t, w) = fejer_half(80);
+        let (t, w) = fejer_half_nodes(80);
         let q: f64 = t
             .iter()
             .zip(&w)

@@ -38,6 +38,7 @@ use faer::Mat;
 
 use super::solve::{Approximation, SlipProblem, SlipSolution};
 use crate::error::{Error, Result};
+use crate::fredholm::chebyshev::{even, fejer_half, volterra_coefficients};
 use crate::fredholm::nystrom::solve_system;
 use crate::kernels::LayeredBody;
 use crate::quadrature::gauss_legendre_on;
@@ -74,48 +75,6 @@ struct Level {
     center: f64,
     delta_over_f: f64,
     tail: f64,
-}
-
-fn even(n: usize) -> usize {
-    n + n % 2
-}
-
-/// positive half of Fejér's first rule with `n` (even) nodes on $[-1, 1]$ (angles, weights
-/// standing for the pairs $\pm t_l$).
-fn fejer_half(n: usize) -> (Vec<f64>, Vec<f64>) {
-    let half = n / 2;
-    let mut theta = Vec::with_capacity(half);
-    let mut w = Vec::with_capacity(half);
-    for l in 0..half {
-        let th = (2 * l + 1) as f64 * PI / (2 * n) as f64;
-        let s: f64 = (1..=half)
-            .map(|j| {
-                let jf = j as f64;
-                (2.0 * jf * th).cos() / (4.0 * jf * jf - 1.0)
-            })
-            .sum();
-        theta.push(th);
-        w.push(2.0 / n as f64 * (1.0 - 2.0 * s));
-    }
-    (theta, w)
-}
-
-/// $V_{ij}$: the $T_{2i}$ coefficient of $u^{-1}\int_0^u T_{2j}$.
-fn volterra_coefficients(m: usize) -> Mat<f64> {
-    Mat::<f64>::from_fn(m, m, |i, j| {
-        if i > j {
-            0.0
-        } else if j == 0 {
-            1.0
-        } else if i == j {
-            1.0 / (2 * j + 1) as f64
-        } else {
-            let jf = j as f64;
-            let sign = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
-            let e = if i == 0 { 1.0 } else { 2.0 };
-            sign * e * 2.0 * jf / (4.0 * jf * jf - 1.0)
-        }
-    })
 }
 
 /// $\int_0^1 T_{2j}'(u)/u\,du$ for $j < m$ (Gauss-Legendre, exact: the integrand is an even

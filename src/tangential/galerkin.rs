@@ -58,6 +58,7 @@ use super::kernels::TangentialKernels;
 use super::shape::EvenLegendre;
 use super::solve::{TangentialOptions, TangentialSolution};
 use crate::error::{Error, Result};
+use crate::fredholm::chebyshev::{fejer_half, quadrature_sizes, volterra_coefficients};
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
 use crate::kernels::LayeredBody;
 use crate::materials::{check_non_negative, Materials};
@@ -71,59 +72,6 @@ struct Level {
     b: Vec<f64>,
     /// trailing coefficients relative to $\sum(|a_j| + |b_j|)$.
     tail: f64,
-}
-
-/// the next even number $\ge n$.
-fn even(n: usize) -> usize {
-    n + n % 2
-}
-
-/// the quadrature sizes $(N_s, N_t)$ on $[-1, 1]$ for `m` unknowns at $\lambda$.
-fn quadrature_sizes(lambda: f64, m: usize) -> (usize, usize) {
-    let log_rho = (2.0 / lambda).asinh();
-    let ns = m + (20.0 / log_rho).ceil() as usize + 16;
-    let nt = 2 * m + (40.0 / log_rho).ceil() as usize + 16;
-    (even(ns), even(nt))
-}
-
-/// the positive half of Fejér's first rule with `n` (even) nodes on $[-1, 1]$: angles
-/// $\theta_l = (2l+1)\pi/(2n)$, $l < n/2$, and weights
-/// $\frac2n\big[1 - 2\sum_{j=1}^{n/2}\cos(2j\theta_l)/(4j^2-1)\big]$ (each weight stands for
-/// the pair $\pm t_l$, so $\sum_l w_l f(t_l) = \int_0^1 f$ for even $f$).
-fn fejer_half(n: usize) -> (Vec<f64>, Vec<f64>) {
-    let half = n / 2;
-    let mut theta = Vec::with_capacity(half);
-    let mut w = Vec::with_capacity(half);
-    for l in 0..half {
-        let th = (2 * l + 1) as f64 * PI / (2 * n) as f64;
-        let s: f64 = (1..=half)
-            .map(|j| {
-                let jf = j as f64;
-                (2.0 * jf * th).cos() / (4.0 * jf * jf - 1.0)
-            })
-            .sum();
-        theta.push(th);
-        w.push(2.0 / n as f64 * (1.0 - 2.0 * s));
-    }
-    (theta, w)
-}
-
-/// $V_{ij}$: the $T_{2i}$ coefficient of $\sigma^{-1}\int_0^\sigma T_{2j}$ (module doc).
-fn volterra_coefficients(m: usize) -> Mat<f64> {
-    Mat::<f64>::from_fn(m, m, |i, j| {
-        if i > j {
-            0.0
-        } else if j == 0 {
-            1.0
-        } else if i == j {
-            1.0 / (2 * j + 1) as f64
-        } else {
-            let jf = j as f64;
-            let sign = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
-            let e = if i == 0 { 1.0 } else { 2.0 };
-            sign * e * 2.0 * jf / (4.0 * jf * jf - 1.0)
-        }
-    })
 }
 
 /// the four Galerkin kernel matrices $(K^A, K^Q, K^B, K^D)$ for `m` unknowns.
