@@ -142,9 +142,7 @@ pub fn figure2(out: &Path) -> Result<Vec<String>> {
 pub fn figure3(out: &Path) -> Result<Vec<String>> {
     let opts = NormalOptions::default();
     let rho: Vec<f64> = (0..=150).map(|k| k as f64 / 50.0).collect();
-    let mut curves = Vec::new();
-    let mut columns: Vec<Vec<f64>> = vec![rho.clone()];
-    let mut header = vec!["rho".to_string()];
+    let mut series = Series::new("rho", &rho);
     let mut findings = Vec::new();
     for (k, (label, m)) in figure_pairs().iter().enumerate() {
         let s = solve_normal(m, 1.0, &opts)?;
@@ -155,32 +153,26 @@ pub fn figure3(out: &Path) -> Result<Vec<String>> {
         findings.push(format!(
             "{label}, a/H = 1: peak -sigma_zz(H) = {pn:.4} at r/a = {rn:.3}; peak |sigma_rz(H)| = {ps:.4} at r/a = {rs:.3}"
         ));
-        curves.push(Curve {
-            label: format!("sigma_zz, {label}"),
-            points: rho.iter().copied().zip(n.iter().copied()).collect(),
-            dashed: k == 1,
-        });
-        curves.push(Curve {
-            label: format!("sigma_rz, {label}"),
-            points: rho.iter().copied().zip(t.iter().copied()).collect(),
-            dashed: k == 1,
-        });
-        header.push(format!("sigma_zz_G{}", m.mu_ratio));
-        header.push(format!("sigma_rz_G{}", m.mu_ratio));
-        columns.push(n);
-        columns.push(t);
+        series.add(
+            format!("sigma_zz, {label}"),
+            format!("sigma_zz_G{}", m.mu_ratio),
+            n,
+            k == 1,
+        );
+        series.add(
+            format!("sigma_rz, {label}"),
+            format!("sigma_rz_G{}", m.mu_ratio),
+            t,
+            k == 1,
+        );
     }
-    Chart {
-        title: "Fig. 3: interface stresses, normal loading, a/H = 1",
-        x_label: "r/a",
-        y_label: "stress / (Pz / pi a^2)",
-        x_scale: Scale::Linear,
-        y_scale: Scale::Linear,
-        curves,
-        markers: vec![],
-    }
-    .write_svg(&out.join("fig3.svg"))?;
-    write_columns(&out.join("fig3.csv"), &header, &columns)?;
+    series.write(
+        out,
+        "fig3",
+        "Fig. 3: interface stresses, normal loading, a/H = 1",
+        "r/a",
+        "stress / (Pz / pi a^2)",
+    )?;
     Ok(findings)
 }
 
@@ -215,9 +207,7 @@ pub fn argmax_on_grid(x: &[f64], y: &[f64]) -> (f64, f64) {
 pub fn figure4(out: &Path) -> Result<Vec<String>> {
     let opts = NormalOptions::default();
     let grid = figure4_grid();
-    let mut curves = Vec::new();
-    let mut columns: Vec<Vec<f64>> = vec![grid.clone()];
-    let mut header = vec!["a_over_h".to_string()];
+    let mut series = Series::new("a_over_h", &grid);
     let mut findings = Vec::new();
     for (k, (label, m)) in figure_pairs().iter().enumerate() {
         let mut pn = Vec::new();
@@ -235,32 +225,26 @@ pub fn figure4(out: &Path) -> Result<Vec<String>> {
             "{label}: peak normal stress largest at a/H = {xn:.2} ({yn:.4}){}; peak shear largest at a/H = {xs:.2} ({ys:.4})",
             if monotone { ", increasing over the whole range" } else { "" }
         ));
-        curves.push(Curve {
-            label: format!("max -sigma_zz, {label}"),
-            points: grid.iter().copied().zip(pn.iter().copied()).collect(),
-            dashed: k == 1,
-        });
-        curves.push(Curve {
-            label: format!("max |sigma_rz|, {label}"),
-            points: grid.iter().copied().zip(ps.iter().copied()).collect(),
-            dashed: k == 1,
-        });
-        header.push(format!("peak_normal_G{}", m.mu_ratio));
-        header.push(format!("peak_shear_G{}", m.mu_ratio));
-        columns.push(pn);
-        columns.push(ps);
+        series.add(
+            format!("max -sigma_zz, {label}"),
+            format!("peak_normal_G{}", m.mu_ratio),
+            pn,
+            k == 1,
+        );
+        series.add(
+            format!("max |sigma_rz|, {label}"),
+            format!("peak_shear_G{}", m.mu_ratio),
+            ps,
+            k == 1,
+        );
     }
-    Chart {
-        title: "Fig. 4: peak interface stresses, normal loading",
-        x_label: "a/H",
-        y_label: "peak stress / (Pz / pi a^2)",
-        x_scale: Scale::Linear,
-        y_scale: Scale::Linear,
-        curves,
-        markers: vec![],
-    }
-    .write_svg(&out.join("fig4.svg"))?;
-    write_columns(&out.join("fig4.csv"), &header, &columns)?;
+    series.write(
+        out,
+        "fig4",
+        "Fig. 4: peak interface stresses, normal loading",
+        "a/H",
+        "peak stress / (Pz / pi a^2)",
+    )?;
     Ok(findings)
 }
 
@@ -269,9 +253,7 @@ pub fn figure4(out: &Path) -> Result<Vec<String>> {
 pub fn figure5(out: &Path) -> Result<Vec<String>> {
     let opts = TangentialOptions::default();
     let rho: Vec<f64> = (0..=150).map(|k| k as f64 / 50.0).collect();
-    let mut curves = Vec::new();
-    let mut columns: Vec<Vec<f64>> = vec![rho.clone()];
-    let mut header = vec!["rho".to_string()];
+    let mut series = Series::new("rho", &rho);
     let mut findings = Vec::new();
     for (k, (label, m)) in figure_pairs().iter().enumerate() {
         let t = solve_tangential(m, 1.0, &opts)?;
@@ -287,26 +269,21 @@ pub fn figure5(out: &Path) -> Result<Vec<String>> {
             ("sigma_zz_over_cos", st.iter().map(|s| s.normal).collect()),
         ];
         for (name, v) in parts {
-            curves.push(Curve {
-                label: format!("{name}, {label}"),
-                points: rho.iter().copied().zip(v.iter().copied()).collect(),
-                dashed: k == 1,
-            });
-            header.push(format!("{name}_G{}", m.mu_ratio));
-            columns.push(v);
+            series.add(
+                format!("{name}, {label}"),
+                format!("{name}_G{}", m.mu_ratio),
+                v,
+                k == 1,
+            );
         }
     }
-    Chart {
-        title: "Fig. 5: interface stresses, tangential loading without slip, a/H = 1",
-        x_label: "r/a",
-        y_label: "stress / (Px / pi a^2)",
-        x_scale: Scale::Linear,
-        y_scale: Scale::Linear,
-        curves,
-        markers: vec![],
-    }
-    .write_svg(&out.join("fig5.svg"))?;
-    write_columns(&out.join("fig5.csv"), &header, &columns)?;
+    series.write(
+        out,
+        "fig5",
+        "Fig. 5: interface stresses, tangential loading without slip, a/H = 1",
+        "r/a",
+        "stress / (Px / pi a^2)",
+    )?;
     Ok(findings)
 }
 
@@ -314,9 +291,7 @@ pub fn figure5(out: &Path) -> Result<Vec<String>> {
 pub fn figure6(out: &Path) -> Result<Vec<String>> {
     let opts = TangentialOptions::default();
     let grid = figure4_grid();
-    let mut curves = Vec::new();
-    let mut columns: Vec<Vec<f64>> = vec![grid.clone()];
-    let mut header = vec!["a_over_h".to_string()];
+    let mut series = Series::new("a_over_h", &grid);
     let mut findings = Vec::new();
     let mut all = Vec::new();
     for (k, (label, m)) in figure_pairs().iter().enumerate() {
@@ -338,13 +313,8 @@ pub fn figure6(out: &Path) -> Result<Vec<String>> {
             .iter()
             .enumerate()
         {
-            curves.push(Curve {
-                label: format!("{name}, {label}"),
-                points: grid.iter().copied().zip(p[c].iter().copied()).collect(),
-                dashed: k == 1,
-            });
-            header.push(format!("{}_G{}", name.replace(' ', "_"), m.mu_ratio));
-            columns.push(p[c].clone());
+            let column = format!("{}_G{}", name.replace(' ', "_"), m.mu_ratio);
+            series.add(format!("{name}, {label}"), column, p[c].clone(), k == 1);
         }
         all.push(p);
     }
@@ -356,17 +326,13 @@ pub fn figure6(out: &Path) -> Result<Vec<String>> {
         "a/H = 1: stiff layer peaks (sym, asym, normal) = ({:.4}, {:.4}, {:.4}); rigid base = ({:.4}, {:.4}, {:.4})",
         all[0][0][i1], all[0][1][i1], all[0][2][i1], all[1][0][i1], all[1][1][i1], all[1][2][i1]
     ));
-    Chart {
-        title: "Fig. 6: peak interface stresses, tangential loading without slip",
-        x_label: "a/H",
-        y_label: "peak stress / (Px / pi a^2)",
-        x_scale: Scale::Linear,
-        y_scale: Scale::Linear,
-        curves,
-        markers: vec![],
-    }
-    .write_svg(&out.join("fig6.svg"))?;
-    write_columns(&out.join("fig6.csv"), &header, &columns)?;
+    series.write(
+        out,
+        "fig6",
+        "Fig. 6: peak interface stresses, tangential loading without slip",
+        "a/H",
+        "peak stress / (Px / pi a^2)",
+    )?;
     Ok(findings)
 }
 

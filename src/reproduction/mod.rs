@@ -167,3 +167,62 @@ pub fn run_all() -> ExitCode {
         ExitCode::from(1)
     }
 }
+
+/// the curves of one chart and the CSV columns behind them, built together.
+pub(crate) struct Series {
+    header: Vec<String>,
+    columns: Vec<Vec<f64>>,
+    curves: Vec<Curve>,
+}
+
+impl Series {
+    /// a series over the abscissa `x`, named `x_name` in the CSV.
+    pub(crate) fn new(x_name: &str, x: &[f64]) -> Self {
+        Series {
+            header: vec![x_name.to_string()],
+            columns: vec![x.to_vec()],
+            curves: Vec::new(),
+        }
+    }
+
+    /// one curve, plotted as `label` and stored as the column `column`.
+    pub(crate) fn add(&mut self, label: String, column: String, y: Vec<f64>, dashed: bool) {
+        self.curves.push(Curve {
+            label,
+            points: self.columns[0]
+                .iter()
+                .copied()
+                .zip(y.iter().copied())
+                .collect(),
+            dashed,
+        });
+        self.header.push(column);
+        self.columns.push(y);
+    }
+
+    /// writes `<name>.svg` (one linear chart) and `<name>.csv`.
+    pub(crate) fn write(
+        self,
+        out: &Path,
+        name: &str,
+        title: &str,
+        x_label: &str,
+        y_label: &str,
+    ) -> Result<()> {
+        Chart {
+            title,
+            x_label,
+            y_label,
+            x_scale: Scale::Linear,
+            y_scale: Scale::Linear,
+            curves: self.curves,
+            markers: vec![],
+        }
+        .write_svg(&out.join(format!("{name}.svg")))?;
+        write_columns(
+            &out.join(format!("{name}.csv")),
+            &self.header,
+            &self.columns,
+        )
+    }
+}
