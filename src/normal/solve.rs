@@ -127,7 +127,10 @@ pub(crate) fn solve_level(
     let factor = lambda / PI;
     let kern = |x: f64, y: f64| -> f64 {
         match transform {
-            Some(t) => t.value(lambda * (x - y)) + t.value(lambda * (x + y)),
+            Some(t) => {
+                let (a, b) = t.value_pair(lambda * (x - y), lambda * (x + y));
+                a + b
+            }
             None => 0.0,
         }
     };
@@ -145,7 +148,10 @@ pub(crate) fn solve_level(
     };
     let dkern = |x: f64, y: f64| -> f64 {
         match transform {
-            Some(t) => lambda * (t.derivative(lambda * (x - y)) + t.derivative(lambda * (x + y))),
+            Some(t) => {
+                let (a, b) = t.derivative_pair(lambda * (x - y), lambda * (x + y));
+                lambda * (a + b)
+            }
             None => 0.0,
         }
     };

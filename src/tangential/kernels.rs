@@ -93,9 +93,9 @@ impl TangentialKernels {
         }
         let one = |t: &CosineTransform| -> [f64; 4] {
             let (s, d) = (p + q, p - q);
-            let (fs, fd) = (t.value(s), t.value(d));
-            let (f1s, f1d) = (t.first_integral(s), t.first_integral(d));
-            let (f2s, f2d) = (t.second_integral(s), t.second_integral(d));
+            let (fs, fd) = t.value_pair(s, d);
+            let (f1s, f1d) = t.first_integral_pair(s, d);
+            let (f2s, f2d) = t.second_integral_pair(s, d);
             let c = 0.5 * (fs + fd);
             let qpq = (f1s - f1d) / (2.0 * q) - c;
             let qqp = (f1s + f1d) / (2.0 * p) - c;

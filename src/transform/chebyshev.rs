@@ -124,16 +124,61 @@ pub struct PiecewiseCheb {
     panels: Vec<ChebSeries>,
     /// value of the function at each panel's left end (used to chain antiderivatives).
     offsets: Vec<f64>,
+    /// the evaluation table: per panel its centre, inverse half-width, offset and the
+    /// coefficients padded to `stride` (contiguous, for fast Clenshaw sums).
+    flat: Vec<f64>,
+    stride: usize,
+    inv_width: f64,
 }
 
 impl PiecewiseCheb {
     /// from per-panel series; `offsets[i]` is added on panel `i`.
     pub fn new(width: f64, panels: Vec<ChebSeries>, offsets: Vec<f64>) -> Self {
+        let ncoef = panels.iter().map(|p| p.coeffs.len()).max().unwrap_or(1);
+        let stride = ncoef + 3;
+        let mut flat = vec![0.0; stride * panels.len()];
+        for (i, p) in panels.iter().enumerate() {
+            let row = &mut flat[i * stride..(i + 1) * stride];
+            row[0] = 0.5 * (p.a + p.b);
+            row[1] = 2.0 / (p.b - p.a);
+            row[2] = offsets[i];
+            row[3..3 + p.coeffs.len()].copy_from_slice(&p.coeffs);
+        }
         PiecewiseCheb {
             width,
             panels,
             offsets,
+            flat,
+            stride,
+            inv_width: 1.0 / width,
         }
+    }
+
+    fn row(&self, x: f64) -> &[f64] {
+        let i = ((x * self.inv_width) as usize).min(self.panels.len() - 1);
+        &self.flat[i * self.stride..(i + 1) * self.stride]
+    }
+
+    /// values at two points at once (two interleaved Clenshaw sums: the kernels of the
+    /// integral equations always need $F$ at $\lambda(\sigma - \tau)$ and $\lambda(\sigma + \tau)$).
+    pub fn eval_pair(&self, x: f64, y: f64) -> (f64, f64) {
+        let (rx, ry) = (self.row(x), self.row(y));
+        let tx = (x - rx[0]) * rx[1];
+        let ty = (y - ry[0]) * ry[1];
+        let (cx, cy) = (&rx[3..], &ry[3..]);
+        let (mut b1x, mut b2x, mut b1y, mut b2y) = (0.0, 0.0, 0.0, 0.0);
+        for k in (1..cx.len()).rev() {
+            let b0x = cx[k] + 2.0 * tx * b1x - b2x;
+            let b0y = cy[k] + 2.0 * ty * b1y - b2y;
+            b2x = b1x;
+            b1x = b0x;
+            b2y = b1y;
+            b1y = b0y;
+        }
+        (
+            rx[2] + cx[0] + tx * b1x - b2x,
+            ry[2] + cy[0] + ty * b1y - b2y,
+        )
     }
 
     /// upper end of the covered interval.
@@ -141,14 +186,18 @@ impl PiecewiseCheb {
         self.width * self.panels.len() as f64
     }
 
-    fn panel(&self, x: f64) -> usize {
-        ((x / self.width) as usize).min(self.panels.len() - 1)
-    }
-
     /// value at `0 <= x <= x_max`.
     pub fn eval(&self, x: f64) -> f64 {
-        let i = self.panel(x);
-        self.offsets[i] + self.panels[i].eval(x)
+        let r = self.row(x);
+        let t = (x - r[0]) * r[1];
+        let c = &r[3..];
+        let (mut b1, mut b2) = (0.0, 0.0);
+        for k in (1..c.len()).rev() {
+            let b0 = c[k] + 2.0 * t * b1 - b2;
+            b2 = b1;
+            b1 = b0;
+        }
+        r[2] + c[0] + t * b1 - b2
     }
 
     /// the derivative, panel by panel.

@@ -197,6 +197,28 @@ impl CosineTransform {
         self.value.eval(x.abs())
     }
 
+    /// $(F(x), F(y))$ in one interleaved pass.
+    pub fn value_pair(&self, x: f64, y: f64) -> (f64, f64) {
+        self.value.eval_pair(x.abs(), y.abs())
+    }
+
+    /// $(F'(x), F'(y))$ in one interleaved pass.
+    pub fn derivative_pair(&self, x: f64, y: f64) -> (f64, f64) {
+        let (a, b) = self.derivative.eval_pair(x.abs(), y.abs());
+        (x.signum() * a, y.signum() * b)
+    }
+
+    /// $(F_1(x), F_1(y))$ in one interleaved pass.
+    pub fn first_integral_pair(&self, x: f64, y: f64) -> (f64, f64) {
+        let (a, b) = self.first.eval_pair(x.abs(), y.abs());
+        (x.signum() * a, y.signum() * b)
+    }
+
+    /// $(F_2(x), F_2(y))$ in one interleaved pass.
+    pub fn second_integral_pair(&self, x: f64, y: f64) -> (f64, f64) {
+        self.second.eval_pair(x.abs(), y.abs())
+    }
+
     /// $F'(x)$.
     pub fn derivative(&self, x: f64) -> f64 {
         x.signum() * self.derivative.eval(x.abs())
