@@ -726,21 +726,14 @@ fn stress_files(
             header.push("shear_symmetric_pa");
             header.push("shear_asymmetric_pa");
         }
-        let svg = out_dir.join(format!("{stem}_surface.svg"));
-        let csv = out_dir.join(format!("{stem}_surface.csv"));
-        Chart {
-            title: "surface stresses",
-            x_label: "r (m)",
-            y_label: "stress (Pa)",
-            x_scale: Scale::Linear,
-            y_scale: Scale::Linear,
+        files.extend(write_stress_figure(
+            out_dir,
+            &format!("{stem}_surface"),
+            "surface stresses",
             curves,
-            markers: vec![],
-        }
-        .write_svg(&svg)?;
-        write_csv(&csv, &header, &rows)?;
-        files.push(svg.display().to_string());
-        files.push(csv.display().to_string());
+            &header,
+            &rows,
+        )?);
     }
     if scene.interface_stresses && scene.thickness > 0.0 {
         let rho: Vec<f64> = (0..=150).map(|k| k as f64 / 50.0).collect();
@@ -781,23 +774,41 @@ fn stress_files(
                 "sigma_zz_over_cos_pa",
             ]);
         }
-        let svg = out_dir.join(format!("{stem}_interface.svg"));
-        let csv = out_dir.join(format!("{stem}_interface.csv"));
-        Chart {
-            title: "interface stresses (z = H)",
-            x_label: "r (m)",
-            y_label: "stress (Pa)",
-            x_scale: Scale::Linear,
-            y_scale: Scale::Linear,
+        files.extend(write_stress_figure(
+            out_dir,
+            &format!("{stem}_interface"),
+            "interface stresses (z = H)",
             curves,
-            markers: vec![],
-        }
-        .write_svg(&svg)?;
-        write_csv(&csv, &header, &rows)?;
-        files.push(svg.display().to_string());
-        files.push(csv.display().to_string());
+            &header,
+            &rows,
+        )?);
     }
     Ok(files)
+}
+
+/// writes `<name>.svg` (stresses in Pa against r in m) and `<name>.csv`; returns both paths.
+fn write_stress_figure(
+    out_dir: &Path,
+    name: &str,
+    title: &str,
+    curves: Vec<Curve>,
+    header: &[&str],
+    rows: &[Vec<f64>],
+) -> Result<[String; 2]> {
+    let svg = out_dir.join(format!("{name}.svg"));
+    let csv = out_dir.join(format!("{name}.csv"));
+    Chart {
+        title,
+        x_label: "r (m)",
+        y_label: "stress (Pa)",
+        x_scale: Scale::Linear,
+        y_scale: Scale::Linear,
+        curves,
+        markers: vec![],
+    }
+    .write_svg(&svg)?;
+    write_csv(&csv, header, rows)?;
+    Ok([svg.display().to_string(), csv.display().to_string()])
 }
 
 /// the readable report of a solved scene.

@@ -40,7 +40,6 @@ use super::solve::{Approximation, SlipProblem, SlipSolution};
 use crate::error::{Error, Result};
 use crate::fredholm::chebyshev::{even, fejer_half, volterra_coefficients};
 use crate::fredholm::nystrom::solve_system;
-use crate::kernels::LayeredBody;
 use crate::quadrature::gauss_legendre_on;
 use crate::tangential::TangentialKernels;
 use crate::transform::BetaRule;
@@ -130,15 +129,7 @@ fn annulus_rule(gamma: f64, lambda: f64, per_panel: usize) -> (Vec<f64>, Vec<f64
 /// cheap); `None` for a homogeneous pair or $\lambda = 0$.
 fn kernels_of(problem: &SlipProblem, beta_rule: BetaRule) -> Option<TangentialKernels> {
     let n = problem.normal();
-    if n.a_over_h == 0.0 || n.materials.is_homogeneous() {
-        None
-    } else {
-        Some(TangentialKernels::new(
-            &LayeredBody::new(&n.materials),
-            n.a_over_h,
-            beta_rule,
-        ))
-    }
+    TangentialKernels::for_pair(&n.materials, n.a_over_h, beta_rule)
 }
 
 /// the four weighted kernels $(K_{xx}, K_{xy}, K_{yx}, K_{yy})$ of (41a,b) at $(p, q)$ (with

@@ -7,7 +7,6 @@ use faer::Mat;
 
 use crate::error::{Error, Result};
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
-use crate::kernels::LayeredBody;
 use crate::materials::{check_non_negative, Materials};
 use crate::normal::{solve_normal, NormalOptions, NormalSolution};
 use crate::quadrature::composite_rule;
@@ -123,15 +122,7 @@ impl SlipProblem {
                 ..NormalOptions::default()
             },
         )?;
-        let kernels = if a_over_h == 0.0 || materials.is_homogeneous() {
-            None
-        } else {
-            Some(TangentialKernels::new(
-                &LayeredBody::new(materials),
-                a_over_h,
-                options.beta_rule,
-            ))
-        };
+        let kernels = TangentialKernels::for_pair(materials, a_over_h, options.beta_rule);
         Ok(SlipProblem {
             materials: *materials,
             a_over_h,

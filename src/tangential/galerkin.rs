@@ -60,7 +60,6 @@ use super::solve::{TangentialOptions, TangentialSolution};
 use crate::error::{Error, Result};
 use crate::fredholm::chebyshev::{fejer_half, quadrature_sizes, volterra_coefficients};
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
-use crate::kernels::LayeredBody;
 use crate::materials::{check_non_negative, Materials};
 
 /// one resolution: `m` even Chebyshev polynomials for each of $X$, $Y$.
@@ -207,12 +206,7 @@ pub fn solve_tangential_galerkin(
 ) -> Result<TangentialSolution> {
     check_non_negative("a_over_h", a_over_h)?;
     crate::trace::bump(|c| c.tangential += 1);
-    let body = LayeredBody::new(materials);
-    let kernels = if a_over_h == 0.0 || materials.is_homogeneous() {
-        None
-    } else {
-        Some(TangentialKernels::new(&body, a_over_h, options.beta_rule))
-    };
+    let kernels = TangentialKernels::for_pair(materials, a_over_h, options.beta_rule);
     let nu = materials.nu1;
     let mut m = 8usize
         .max(options.n_start)

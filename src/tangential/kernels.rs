@@ -38,6 +38,20 @@ impl TangentialKernels {
         }
     }
 
+    /// the kernels of a pair at $\lambda$, or `None` when they vanish (a homogeneous pair, or
+    /// $\lambda = 0$), which every solver then skips.
+    pub fn for_pair(
+        materials: &crate::materials::Materials,
+        lambda: f64,
+        rule: BetaRule,
+    ) -> Option<Self> {
+        if lambda == 0.0 || materials.is_homogeneous() {
+            None
+        } else {
+            Some(Self::new(&LayeredBody::new(materials), lambda, rule))
+        }
+    }
+
     fn both(&self, f: impl Fn(&CosineTransform) -> f64) -> Pair {
         (f(&self.fl), f(&self.ft))
     }

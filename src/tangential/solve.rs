@@ -9,7 +9,6 @@ use super::kernels::TangentialKernels;
 use super::shape::EvenLegendre;
 use crate::error::{Error, Result};
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
-use crate::kernels::LayeredBody;
 use crate::materials::{check_non_negative, Materials};
 use crate::transform::BetaRule;
 
@@ -169,12 +168,7 @@ pub fn solve_tangential(
 ) -> Result<TangentialSolution> {
     check_non_negative("a_over_h", a_over_h)?;
     crate::trace::bump(|c| c.tangential += 1);
-    let body = LayeredBody::new(materials);
-    let kernels = if a_over_h == 0.0 || materials.is_homogeneous() {
-        None
-    } else {
-        Some(TangentialKernels::new(&body, a_over_h, options.beta_rule))
-    };
+    let kernels = TangentialKernels::for_pair(materials, a_over_h, options.beta_rule);
     let nu = materials.nu1;
     // the coupled kernels need about 8 lambda half-range nodes for 10 digits: start at half
     let mut n = options.n_start.max((4.0 * a_over_h).ceil() as usize).max(2);
