@@ -6,7 +6,9 @@ use std::time::Instant;
 
 use coated_contact::kernels::LayeredBody;
 use coated_contact::limits::hertz;
-use coated_contact::normal::{solve_normal, solve_normal_galerkin, NormalOptions, NormalSolution};
+use coated_contact::normal::{
+    rounding_floor, solve_normal, solve_normal_galerkin, NormalOptions, NormalSolution,
+};
 use coated_contact::reference::paper;
 use coated_contact::reproduction::table_materials;
 use coated_contact::transform::CosineTransform;
@@ -21,8 +23,15 @@ fn diff(a: &NormalSolution, b: &NormalSolution) -> (f64, f64) {
         })
 }
 
+/// both solved to 1e-11 (two orders below the issue's 1e-9, so a failure is a disagreement of
+/// the methods, not their tolerance); the difference must also stay within the sum of the two
+/// error estimates (times 10, the honesty factor of `tests/error_estimates.rs`), plus the
+/// rounding floor.
 fn compare(cases: &[(Materials, f64)], limit: f64) {
-    let opts = NormalOptions::default();
+    let opts = NormalOptions {
+        tolerance: 1e-11,
+        ..NormalOptions::default()
+    };
     let (mut worst_abs, mut worst_rel) = (0.0f64, 0.0f64);
     let mut failures = Vec::new();
     for &(m, lam) in cases {
@@ -38,9 +47,10 @@ fn compare(cases: &[(Materials, f64)], limit: f64) {
         );
         worst_abs = worst_abs.max(da);
         worst_rel = worst_rel.max(dr);
-        if dr.is_nan() || dr > limit {
+        let allowed = 10.0 * (g.error_estimate + n.error_estimate) + rounding_floor(lam);
+        if dr.is_nan() || dr > limit || dr > allowed {
             failures.push(format!(
-                "{m:?} a/H {lam}: max abs {da:.2e}, max rel {dr:.2e}"
+                "{m:?} a/H {lam}: max abs {da:.2e}, max rel {dr:.2e} (estimates allow {allowed:.1e})"
             ));
         }
     }
@@ -127,64 +137,6 @@ fn galerkin_is_hertz_at_zero_a_over_h_and_for_a_homogeneous_pair() {
         worst_p = worst_p.max(dp);
     }
     println!("Hertz: max abs {worst_abs:.2e}, max rel {worst_rel:.2e}, pressure {worst_p:.2e}");
-}
-
-/// the Galerkin estimate at tolerance 1e-5 against the true error (a Nystrom solve at
-/// tolerance 1e-12, same beta rule, so only the discretisation differs): the estimate must lie
-/// in [true error, 1e4 true error] unless the true error is below what the reference resolves,
-/// max(1e-13, the reference's own estimate). Observed: doubling m squares a geometric error,
-/// so the returned 2m solution is at the rounding floor (1e-15..3e-13) in every case tried,
-/// and the estimate (the m/2m change, 1e-15..4e-7) over-states it by up to 1e7; where the
-/// estimate is itself at the floor it can fall a little below the measured difference
-/// (1.7e-13 against 2.7e-13 at a/H = 20), which is the reference's noise as much as ours.
-#[test]
-fn galerkin_error_estimate_brackets_the_true_error_of_a_coarse_solve() {
-    let coarse = NormalOptions {
-        tolerance: 1e-5,
-        ..NormalOptions::default()
-    };
-    let fine = NormalOptions {
-        tolerance: 1e-12,
-        ..NormalOptions::default()
-    };
-    let mut failures = Vec::new();
-    for (m, lam) in [
-        (Materials::rigid_substrate(0.3).unwrap(), 1.0),
-        (Materials::rigid_substrate(0.3).unwrap(), 5.0),
-        (Materials::rigid_substrate(0.49).unwrap(), 7.0),
-        (Materials::new(2.0, 0.3, 0.28).unwrap(), 0.8),
-        (Materials::new(2.0, 0.3, 0.28).unwrap(), 20.0),
-        (Materials::new(0.33, 0.33, 0.28).unwrap(), 0.2),
-        (Materials::new(10.0, 0.25, 0.3).unwrap(), 3.0),
-        (Materials::new(100.0, 0.0, 0.3).unwrap(), 0.5),
-    ] {
-        let c = solve_normal_galerkin(&m, lam, &coarse).unwrap();
-        let f = solve_normal(&m, lam, &fine).unwrap();
-        let (abs_err, true_err) = diff(&c, &f);
-        let est = c.error_estimate;
-        let floor = 1e-13f64.max(f.error_estimate);
-        let ratio = est / true_err;
-        let bracketed = true_err <= est && est <= 1e4 * true_err;
-        println!(
-            "{m:?} a/H {lam}: m {}, estimate {est:.2e}, true error {true_err:.2e} (abs \
-             {abs_err:.2e}), ratio {ratio:.1e}, reference floor {floor:.1e}: {}",
-            c.nodes,
-            if bracketed {
-                "bracketed"
-            } else if true_err < floor {
-                "true error below the reference floor"
-            } else {
-                "NOT bracketed"
-            }
-        );
-        if !(est <= 1e-5 && (bracketed || true_err < floor)) {
-            failures.push(format!(
-                "{m:?} a/H {lam}: estimate {est:.2e}, true error {true_err:.2e} (max abs \
-                 {abs_err:.2e}), reference floor {floor:.1e}"
-            ));
-        }
-    }
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 #[test]

@@ -72,8 +72,9 @@ fn tables_4_to_6_have_no_unexplained_mismatch() {
 
 #[test]
 fn committed_table_csv_is_reproduced() {
-    // figures/table1.csv and table2.csv were written by reproduce_table1/2; the solutions are
-    // converged to 1e-10, so rows must agree to 1e-9 relative
+    // figures/table1.csv and table2.csv were written by reproduce_table1/2; both those and these
+    // solutions are within their 1e-8 default tolerance of the converged values (the estimate
+    // is the measured error, tests/error_estimates.rs), so rows agree to 2e-8 relative
     let p = paper();
     for name in ["table1", "table2"] {
         let path =
@@ -85,7 +86,7 @@ fn committed_table_csv_is_reproduced() {
             let s = solve_normal(&m, v[0], &NormalOptions::default()).unwrap();
             for (k, x) in [(1, s.c1), (2, s.c2), (3, s.c3)] {
                 assert!(
-                    (v[k] - x).abs() <= 1e-9 * x.abs(),
+                    (v[k] - x).abs() <= 2e-8 * x.abs(),
                     "{name} a/H {}: col {k} {} vs {x}",
                     v[0],
                     v[k]

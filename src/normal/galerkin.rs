@@ -41,12 +41,10 @@
 //! $(2m)^2$ ($10^{-9}$ in $C_3$ at $m = 480$, $\lambda = 20$), the integral does not.
 //!
 //! # accuracy control
-//! $m$ starts at $\max(8, n_{\rm start}, \lceil 3\lambda\rceil)$ and is doubled until
-//! (i) $C_1, C_2, C_3$ of $m$ and $2m$ agree to the tolerance and (ii) the trailing
-//! coefficients of the $2m$ expansion, $\max_{j \ge 2m-3}|c_j| / \sum_j|c_j|$ (an estimate of
-//! the truncation error of $G$ relative to $\max|G|$), are below it too. The estimate reported
-//! is the larger of the two, which in practice is the $m$/$2m$ change: a pessimistic bound for
-//! the returned $2m$ values, since the error falls geometrically in $m$.
+//! the shared loop of [`crate::fredholm::adaptive`]: $m$ starts where the Nystrom solver
+//! does and grows by half until $C_1, C_2, C_3$ of $m$ agree with the next $m$ to the
+//! tolerance; the solution at $m$ is returned, and that change is its error (the error falls
+//! geometrically in $m$, so the finer solution is far more accurate than the returned one).
 
 use std::f64::consts::PI;
 
@@ -59,7 +57,11 @@ use crate::kernels::LayeredBody;
 use crate::materials::{check_non_negative, Materials};
 use crate::transform::{ChebSeries, CosineTransform};
 
-use super::solve::{normal_transform, peak_pressure, NormalOptions, NormalSolution};
+use super::solve::{
+    normal_transform, peak_pressure, rounding_floor, start_resolution, NormalOptions,
+    NormalSolution,
+};
+use crate::fredholm::adaptive::refine;
 
 /// one resolution: `m` even Chebyshev polynomials.
 pub(crate) struct Level {
@@ -70,8 +72,6 @@ pub(crate) struct Level {
     pub(crate) g: ChebSeries,
     pub(crate) dg: ChebSeries,
     pub(crate) integral_g: f64,
-    /// trailing coefficients of $G$ relative to $\sum|c_j|$.
-    pub(crate) tail: f64,
 }
 
 /// $\ln\rho$ of the Bernstein ellipse of $[-1, 1]$ through $z = x + iy$.
@@ -180,11 +180,6 @@ pub(crate) fn solve_level(
             format!("non-physical result: C1 = {c1}, integral of G = {integral_g}"),
         ));
     }
-    let scale: f64 = c.iter().map(|x| x.abs()).sum();
-    let tail = c[m.saturating_sub(3)..]
-        .iter()
-        .fold(0.0f64, |t, x| t.max(x.abs()))
-        / scale.max(f64::MIN_POSITIVE);
     let xs = ChebSeries::lobatto_points(0.0, 1.0, sample_degree(lambda, m));
     // the iterated (Sloan) solution G = C1 - x^2 - (lambda/pi) int F G and its derivative,
     // with int F G by the t rule of the matrix: differentiating the expansion term by term
@@ -230,15 +225,14 @@ pub(crate) fn solve_level(
         g,
         dg,
         integral_g,
-        tail,
     })
 }
 
 /// solves the normal contact problem for `materials` at $\lambda = a/H$ by the
-/// Chebyshev-Galerkin method of the module doc, doubling the number $m$ of even Chebyshev
-/// polynomials (from $\max(8, n_{\rm start}, \lceil 3\lambda\rceil)$ up to `options.n_max`)
-/// until $C_1, C_2, C_3$ of $m$ and $2m$ agree to `options.tolerance` and the trailing
-/// coefficients are below it. `nodes` of the result is the final $m$.
+/// Chebyshev-Galerkin method of the module doc, growing the number $m$ of even Chebyshev
+/// polynomials by half ([`crate::fredholm::adaptive`], from the Nystrom solver's start) until
+/// $C_1, C_2, C_3$ of $m$ agree with the next $m$ to `options.tolerance`; the solution at $m$
+/// is returned with that change as its estimate. `nodes` of the result is $m$.
 pub fn solve_normal_galerkin(
     materials: &Materials,
     a_over_h: f64,
@@ -249,46 +243,33 @@ pub fn solve_normal_galerkin(
     let body = LayeredBody::new(materials);
     let transform = normal_transform(&body, a_over_h, options.beta_rule);
     let t = transform.as_deref();
-    let mut m = 8usize
-        .max(options.n_start)
-        .max((3.0 * a_over_h).ceil() as usize);
-    let mut coarse = solve_level(a_over_h, t, m)?;
-    loop {
-        let fine_m = 2 * m;
-        if fine_m > options.n_max {
-            return Err(Error::not_converged(
-                "normal-contact Galerkin solution",
-                format!(
-                    "no agreement to {:.0e} up to {} Chebyshev terms (a/H = {a_over_h})",
-                    options.tolerance, options.n_max
-                ),
-            ));
-        }
-        let fine = solve_level(a_over_h, t, fine_m)?;
-        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(f64::MIN_POSITIVE);
-        let est = rel(coarse.c1, fine.c1)
-            .max(rel(coarse.c2, fine.c2))
-            .max(rel(coarse.c3, fine.c3))
-            .max(fine.tail);
-        if est <= options.tolerance {
-            return Ok(NormalSolution {
-                materials: *materials,
-                a_over_h,
-                c1: fine.c1,
-                c2: fine.c2,
-                c3: fine.c3,
-                peak_location: fine.peak,
-                error_estimate: est,
-                nodes: fine_m,
-                body,
-                g: fine.g,
-                dg: fine.dg,
-                integral_g: fine.integral_g,
-            });
-        }
-        coarse = fine;
-        m = fine_m;
-    }
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(f64::MIN_POSITIVE);
+    let acc = refine(
+        "normal-contact Galerkin solution",
+        start_resolution(a_over_h, options.n_start),
+        options.n_max,
+        options.tolerance,
+        rounding_floor(a_over_h),
+        |m| solve_level(a_over_h, t, m),
+        |a: &mut Level, b: &mut Level| {
+            Ok(rel(a.c1, b.c1).max(rel(a.c2, b.c2)).max(rel(a.c3, b.c3)))
+        },
+    )?;
+    let l = acc.level;
+    Ok(NormalSolution {
+        materials: *materials,
+        a_over_h,
+        c1: l.c1,
+        c2: l.c2,
+        c3: l.c3,
+        peak_location: l.peak,
+        error_estimate: acc.estimate,
+        nodes: acc.n,
+        body,
+        g: l.g,
+        dg: l.dg,
+        integral_g: l.integral_g,
+    })
 }
 
 #[cfg(test)]

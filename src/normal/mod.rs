@@ -32,5 +32,5 @@ mod stresses;
 
 pub use galerkin::solve_normal_galerkin;
 pub use resolution::{coefficients_at_resolution, Method};
-pub use solve::{solve_normal, NormalOptions, NormalSolution};
+pub use solve::{rounding_floor, solve_normal, NormalOptions, NormalSolution};
 pub use stresses::InterfaceStress;

@@ -2,7 +2,7 @@
 //! (`reproduce_accuracy`, `benches/accuracy.rs`).
 
 use super::galerkin;
-use super::solve::{self, normal_transform, peak_pressure};
+use super::solve::{self, normal_transform};
 use crate::error::Result;
 use crate::kernels::LayeredBody;
 use crate::materials::Materials;
@@ -41,8 +41,8 @@ pub fn coefficients_at_resolution(
     let t = transform.as_deref();
     match method {
         Method::Nystrom => {
-            let l = solve::solve_level(a_over_h, t, n)?;
-            let (_, c3) = peak_pressure(&l.dg, l.integral_g);
+            let mut l = solve::solve_level(a_over_h, t, n)?;
+            let (_, c3) = l.peak(t);
             Ok([l.c1, l.c2, c3])
         }
         Method::Galerkin => {

@@ -7,6 +7,7 @@ use faer::Mat;
 
 use crate::error::{Error, Result};
 use crate::extremum::maximize;
+use crate::fredholm::adaptive::refine;
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
 use crate::kernels::LayeredBody;
 use crate::materials::{check_non_negative, Materials};
@@ -16,9 +17,10 @@ use crate::transform::{BetaRule, ChebSeries, CosineTransform};
 /// accuracy controls of [`solve_normal`].
 #[derive(Debug, Clone, Copy)]
 pub struct NormalOptions {
-    /// target relative accuracy of $C_1, C_2, C_3$.
+    /// target relative accuracy of $C_1, C_2, C_3$ (default $10^{-8}$).
     pub tolerance: f64,
-    /// first number of (half-range) Nystrom nodes; doubled until converged.
+    /// smallest first resolution (half-range Nystrom nodes, or Galerkin terms); the solver
+    /// starts at least at $3\lambda + 4$ and grows by half until converged.
     pub n_start: usize,
     /// largest number of nodes tried before giving up.
     pub n_max: usize,
@@ -29,7 +31,7 @@ pub struct NormalOptions {
 impl Default for NormalOptions {
     fn default() -> Self {
         NormalOptions {
-            tolerance: 1e-10,
+            tolerance: 1e-8,
             n_start: 8,
             n_max: 2048,
             beta_rule: BetaRule::default(),
@@ -52,7 +54,8 @@ pub struct NormalSolution {
     pub c3: f64,
     /// $r/a$ where the pressure peaks.
     pub peak_location: f64,
-    /// largest relative change of $C_1, C_2, C_3$ between the last two resolutions.
+    /// relative error of $C_1, C_2, C_3$: their largest change against the next finer
+    /// resolution (the returned solution is the coarser one), at least the rounding floor.
     pub error_estimate: f64,
     /// half-range Nystrom nodes of the returned solution.
     pub nodes: usize,
@@ -107,15 +110,77 @@ fn pressure_from(dg: &ChebSeries, integral_g: f64, rho: f64) -> f64 {
     -s / (2.0 * integral_g)
 }
 
-/// one resolution: `n` half-range nodes.
+/// one resolution: `n` half-range nodes. $C_1$, $C_2$ and the node values come from the
+/// solve; the interpolants of $G$, $G'$ and $C_3$ are completed on demand ([`Level::shape`],
+/// [`Level::peak`]), since only the returned level and its check need them.
 pub(crate) struct Level {
     pub(crate) c1: f64,
     pub(crate) c2: f64,
     pub(crate) c3: f64,
     pub(crate) peak: f64,
-    pub(crate) g: ChebSeries,
-    pub(crate) dg: ChebSeries,
     pub(crate) integral_g: f64,
+    lambda: f64,
+    nodes: Vec<f64>,
+    weights: Vec<f64>,
+    /// $G$ at the nodes.
+    values: Vec<f64>,
+    shape: Option<(ChebSeries, ChebSeries)>,
+}
+
+impl Level {
+    /// the interpolants $(G, G')$ on $[0, 1]$, from the Nystrom interpolation formula
+    /// $G(x) = C_1 - x^2 - (\lambda/\pi)\sum_j w_j k(x, \tau_j) G(\tau_j)$ at
+    /// $n + 16$ Chebyshev-Lobatto points.
+    pub(crate) fn shape(
+        &mut self,
+        transform: Option<&CosineTransform>,
+    ) -> &(ChebSeries, ChebSeries) {
+        if self.shape.is_none() {
+            let (lambda, n) = (self.lambda, self.nodes.len());
+            let factor = lambda / PI;
+            let degree = (n + 16).max(24);
+            let xs = ChebSeries::lobatto_points(0.0, 1.0, degree);
+            let mut gv = Vec::with_capacity(xs.len());
+            let mut dgv = Vec::with_capacity(xs.len());
+            for &x in &xs {
+                let (mut sum, mut dsum) = (0.0, 0.0);
+                if let Some(t) = transform {
+                    for j in 0..n {
+                        let (xm, xp) = (lambda * (x - self.nodes[j]), lambda * (x + self.nodes[j]));
+                        let (a, b) = t.value_pair(xm, xp);
+                        let (da, db) = t.derivative_pair(xm, xp);
+                        let wg = self.weights[j] * self.values[j];
+                        sum += wg * (a + b);
+                        dsum += wg * (da + db);
+                    }
+                }
+                gv.push(self.c1 - x * x - factor * sum);
+                dgv.push(-2.0 * x - factor * lambda * dsum);
+            }
+            self.shape = Some((
+                ChebSeries::from_lobatto_values(0.0, 1.0, &gv),
+                ChebSeries::from_lobatto_values(0.0, 1.0, &dgv),
+            ));
+        }
+        self.shape.as_ref().expect("built above")
+    }
+
+    /// $C_3$ and its radius (computed once).
+    pub(crate) fn peak(&mut self, transform: Option<&CosineTransform>) -> (f64, f64) {
+        if self.c3.is_nan() {
+            let integral_g = self.integral_g;
+            let (peak, c3) = peak_pressure(&self.shape(transform).1, integral_g);
+            self.peak = peak;
+            self.c3 = c3;
+        }
+        (self.peak, self.c3)
+    }
+
+    /// the pressure over the mean pressure at $\rho$.
+    pub(crate) fn pressure(&mut self, transform: Option<&CosineTransform>, rho: f64) -> f64 {
+        let integral_g = self.integral_g;
+        pressure_from(&self.shape(transform).1, integral_g, rho)
+    }
 }
 
 pub(crate) fn solve_level(
@@ -142,46 +207,34 @@ pub(crate) fn solve_level(
     let sol = solve_system("normal-contact Nystrom system", &a, &rhs)?;
     let g1: Vec<f64> = (0..n).map(|i| sol[(i, 0)]).collect();
     let g2: Vec<f64> = (0..n).map(|i| sol[(i, 1)]).collect();
-    // Nystrom interpolant: G_k(x) = f_k(x) - (lambda/pi) sum_j w_j k(x, tau_j) G_k(tau_j)
-    let sum_at = |x: f64, u: &[f64]| -> f64 {
-        factor * (0..n).map(|j| w[j] * kern(x, s[j]) * u[j]).sum::<f64>()
-    };
-    let dkern = |x: f64, y: f64| -> f64 {
-        match transform {
-            Some(t) => {
-                let (a, b) = t.derivative_pair(lambda * (x - y), lambda * (x + y));
-                lambda * (a + b)
-            }
-            None => 0.0,
-        }
-    };
-    let c1 = (1.0 - sum_at(1.0, &g2)) / (1.0 - sum_at(1.0, &g1));
-    // G = C1 G1 - G2 at the nodes; its interpolant and derivative need one kernel sum each
-    let g: Vec<f64> = (0..n).map(|i| c1 * g1[i] - g2[i]).collect();
-    let integral_g: f64 = (0..n).map(|i| w[i] * g[i]).sum();
+    // Nystrom interpolant at sigma = 1: G_k(1) = f_k(1) - (lambda/pi) sum_j w_j k(1, tau_j) G_k(tau_j)
+    let (mut k1, mut k2) = (0.0, 0.0);
+    for j in 0..n {
+        let kw = factor * w[j] * kern(1.0, s[j]);
+        k1 += kw * g1[j];
+        k2 += kw * g2[j];
+    }
+    let c1 = (1.0 - k2) / (1.0 - k1);
+    // G = C1 G1 - G2 at the nodes
+    let values: Vec<f64> = (0..n).map(|i| c1 * g1[i] - g2[i]).collect();
+    let integral_g: f64 = (0..n).map(|i| w[i] * values[i]).sum();
     if !(c1.is_finite() && integral_g.is_finite() && integral_g > 0.0) {
         return Err(Error::not_converged(
             "normal-contact solution",
             format!("non-physical result: C1 = {c1}, integral of G = {integral_g}"),
         ));
     }
-    let degree = (n + 16).max(24);
-    let xs = ChebSeries::lobatto_points(0.0, 1.0, degree);
-    let gv: Vec<f64> = xs.iter().map(|&x| c1 - x * x - sum_at(x, &g)).collect();
-    let dgv: Vec<f64> = xs
-        .iter()
-        .map(|&x| -2.0 * x - factor * (0..n).map(|j| w[j] * dkern(x, s[j]) * g[j]).sum::<f64>())
-        .collect();
-    let g = ChebSeries::from_lobatto_values(0.0, 1.0, &gv);
-    let dg = ChebSeries::from_lobatto_values(0.0, 1.0, &dgv);
     Ok(Level {
         c1,
         c2: PI / (4.0 * integral_g),
         c3: f64::NAN,
         peak: f64::NAN,
-        g,
-        dg,
         integral_g,
+        lambda,
+        nodes: s,
+        weights: w,
+        values,
+        shape: None,
     })
 }
 
@@ -222,8 +275,41 @@ pub(crate) fn normal_transform(
     }
 }
 
-/// solves the normal contact problem for `materials` at $\lambda = a/H$ to the accuracy of
-/// `options`, doubling the Nystrom resolution until two successive resolutions agree.
+/// the rounding floor of the normal solvers, $100\,\varepsilon\,(1 + \lambda)$: where the
+/// cost study's errors level off (1e-15..4e-15 at $a/H = 0.2$, up to 1.5e-13 at 5 and 4e-13 at
+/// 20, `figures/accuracy_vs_time.csv`). Estimates are never below it.
+pub fn rounding_floor(a_over_h: f64) -> f64 {
+    100.0 * f64::EPSILON * (1.0 + a_over_h)
+}
+
+/// the first resolution of the adaptive normal solvers: the cost study needs about
+/// $3.6\lambda$ half-range nodes for $10^{-8}$ at $a/H = 5$ and 20; start just below that.
+pub(crate) fn start_resolution(a_over_h: f64, n_start: usize) -> usize {
+    n_start.max((3.0 * a_over_h).ceil() as usize + 4)
+}
+
+/// the largest relative change of $C_1, C_2, C_3$ between two levels; the costly peak search
+/// runs only once $C_1$ and $C_2$ agree (on the returned level, with the finer level's
+/// pressure at the same radius).
+pub(crate) fn level_change(
+    a: &mut Level,
+    b: &mut Level,
+    transform: Option<&CosineTransform>,
+    tolerance: f64,
+) -> f64 {
+    let rel = |x: f64, y: f64| (x - y).abs() / y.abs().max(f64::MIN_POSITIVE);
+    let d = rel(a.c1, b.c1).max(rel(a.c2, b.c2));
+    if d > tolerance {
+        return d;
+    }
+    let (peak, c3) = a.peak(transform);
+    d.max(rel(c3, b.pressure(transform, peak)))
+}
+
+/// solves the normal contact problem for `materials` at $\lambda = a/H$ to the relative
+/// accuracy `options.tolerance`: the Nystrom resolution grows by half
+/// ([`crate::fredholm::adaptive`]) until $C_1, C_2, C_3$ agree with the next resolution, and
+/// that (coarser) solution is returned with the measured change as its `error_estimate`.
 pub fn solve_normal(
     materials: &Materials,
     a_over_h: f64,
@@ -234,50 +320,30 @@ pub fn solve_normal(
     let body = LayeredBody::new(materials);
     let transform = normal_transform(&body, a_over_h, options.beta_rule);
     let t = transform.as_deref();
-    // about 8 lambda nodes on [-1, 1] (4 lambda half-range nodes) resolve a kernel analytic
-    // in |Im sigma| < 2/lambda; start a little below that
-    let mut n = options.n_start.max((3.0 * a_over_h).ceil() as usize).max(2);
-    let mut coarse = solve_level(a_over_h, t, n)?;
-    loop {
-        let fine_n = 2 * n;
-        if fine_n > options.n_max {
-            return Err(Error::not_converged(
-                "normal-contact solution",
-                format!(
-                    "no agreement to {:.0e} up to {} nodes (a/H = {a_over_h})",
-                    options.tolerance, options.n_max
-                ),
-            ));
-        }
-        let mut fine = solve_level(a_over_h, t, fine_n)?;
-        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(f64::MIN_POSITIVE);
-        let mut est = rel(coarse.c1, fine.c1).max(rel(coarse.c2, fine.c2));
-        // the peak search (the costly part) only once C1 and C2 have converged: C3 of the
-        // fine level against the coarse pressure at the same radius
-        if est <= options.tolerance {
-            let (peak, c3) = peak_pressure(&fine.dg, fine.integral_g);
-            fine.peak = peak;
-            fine.c3 = c3;
-            let coarse_there = pressure_from(&coarse.dg, coarse.integral_g, peak);
-            est = est.max(rel(coarse_there, c3));
-        }
-        if est <= options.tolerance {
-            return Ok(NormalSolution {
-                materials: *materials,
-                a_over_h,
-                c1: fine.c1,
-                c2: fine.c2,
-                c3: fine.c3,
-                peak_location: fine.peak,
-                error_estimate: est,
-                nodes: fine_n,
-                body,
-                g: fine.g,
-                dg: fine.dg,
-                integral_g: fine.integral_g,
-            });
-        }
-        coarse = fine;
-        n = fine_n;
-    }
+    let tol = options.tolerance;
+    let mut acc = refine(
+        "normal-contact solution",
+        start_resolution(a_over_h, options.n_start),
+        options.n_max,
+        tol,
+        rounding_floor(a_over_h),
+        |n| solve_level(a_over_h, t, n),
+        |a, b| Ok(level_change(a, b, t, tol)),
+    )?;
+    let (peak, c3) = acc.level.peak(t);
+    let (g, dg) = acc.level.shape(t).clone();
+    Ok(NormalSolution {
+        materials: *materials,
+        a_over_h,
+        c1: acc.level.c1,
+        c2: acc.level.c2,
+        c3,
+        peak_location: peak,
+        error_estimate: acc.estimate,
+        nodes: acc.n,
+        body,
+        g,
+        dg,
+        integral_g: acc.level.integral_g,
+    })
 }

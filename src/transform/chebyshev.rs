@@ -44,6 +44,15 @@ impl ChebSeries {
         ChebSeries { a, b, coeffs }
     }
 
+    /// the series $\sum_k c_k T_k(t)$ on $[a, b]$ from its coefficients.
+    pub fn from_coeffs(a: f64, b: f64, coeffs: Vec<f64>) -> Self {
+        assert!(
+            !coeffs.is_empty(),
+            "a Chebyshev series needs at least one coefficient"
+        );
+        ChebSeries { a, b, coeffs }
+    }
+
     /// the coefficients $c_k$.
     pub fn coeffs(&self) -> &[f64] {
         &self.coeffs

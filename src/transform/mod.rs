@@ -12,16 +12,19 @@
 //! The integral is truncated at $\beta_{\max}$, where $|K|(1+\beta)$ has fallen below
 //! $10^{-18}$ of its scale, and computed by a composite 16-point Gauss-Legendre rule (panels
 //! graded towards $\beta = 0$, then of width $\le \min(1, 12/x_{\max})$ so that no panel holds
-//! more than two periods of $\cos\beta x$). $F$ is sampled at Chebyshev-Lobatto points of unit
-//! panels of $[0, x_{\max}]$ and kept as degree-20 Chebyshev series, which are differentiated
-//! and integrated exactly. The slow twin is [`direct`]: adaptive double-exponential quadrature
+//! more than two periods of $\cos\beta x$). On unit panels of $[0, x_{\max}]$, $F$ is kept as
+//! its degree-20 Chebyshev series, whose coefficients come straight from the Jacobi-Anger
+//! expansion of each $\cos\beta x$ ([`jacobi_anger`]: Bessel values once per node, one
+//! `sin_cos` per node and panel, no sampling), and which are differentiated and integrated
+//! exactly. The slow twin is [`direct`]: adaptive double-exponential quadrature
 //! at one point.
 
 mod chebyshev;
+pub mod jacobi_anger;
 
 pub use chebyshev::{ChebSeries, PiecewiseCheb};
 
-use crate::quadrature::{composite_rule, Rule};
+use crate::quadrature::Rule;
 
 /// degree of the Chebyshev series on each unit panel of $x$.
 const DEGREE: usize = 20;
@@ -98,7 +101,33 @@ pub fn beta_rule_with(
     x_max: f64,
     spec: BetaRule,
 ) -> Rule {
-    let points = spec.gauss_points;
+    beta_rule_values(kernel, beta_max, x_max, spec).0
+}
+
+/// one Gauss panel of the adaptive $\beta$ rule with its kernel values.
+struct Panel {
+    a: f64,
+    b: f64,
+    values: Vec<f64>,
+    depth: usize,
+}
+
+/// [`beta_rule_with`] and the kernel at its nodes: each kernel value is computed once (the
+/// halves that test a panel become its children when it is split).
+pub(crate) fn beta_rule_values(
+    kernel: &dyn Fn(f64) -> f64,
+    beta_max: f64,
+    x_max: f64,
+    spec: BetaRule,
+) -> (Rule, Vec<f64>) {
+    let (gx, gw) = crate::quadrature::gauss_legendre(spec.gauss_points);
+    let eval = |a: f64, b: f64| -> Vec<f64> {
+        let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
+        gx.iter().map(|&x| kernel(c + h * x)).collect()
+    };
+    let integral = |a: f64, b: f64, v: &[f64]| -> f64 {
+        0.5 * (b - a) * gw.iter().zip(v).map(|(&w, &k)| w * k).sum::<f64>()
+    };
     let h = (spec.panel_phase / x_max.max(1e-300)).min(1.0);
     let n = (beta_max / h).ceil().max(1.0) as usize;
     let h = beta_max / n as f64;
@@ -106,27 +135,55 @@ pub fn beta_rule_with(
     for i in 1..=n {
         coarse.push(h * i as f64);
     }
-    let g = |a: f64, b: f64| composite_rule(&[a, b], points).integrate(kernel);
-    let scale: f64 = coarse
+    let mut stack: Vec<Panel> = coarse
         .windows(2)
-        .map(|p| composite_rule(p, points).integrate(|b| kernel(b).abs()))
+        .rev()
+        .map(|p| Panel {
+            a: p[0],
+            b: p[1],
+            values: eval(p[0], p[1]),
+            depth: 0,
+        })
+        .collect();
+    let scale: f64 = stack
+        .iter()
+        .map(|p| {
+            let abs: Vec<f64> = p.values.iter().map(|v| v.abs()).collect();
+            integral(p.a, p.b, &abs)
+        })
         .sum::<f64>()
         .max(f64::MIN_POSITIVE);
-    let mut breaks = vec![0.0];
-    let mut stack: Vec<(f64, f64, usize)> =
-        coarse.windows(2).rev().map(|p| (p[0], p[1], 0)).collect();
-    while let Some((a, b, depth)) = stack.pop() {
-        let m = 0.5 * (a + b);
-        let whole = g(a, b);
-        let halves = g(a, m) + g(m, b);
-        if (whole - halves).abs() <= 1e-17 * scale || depth >= 40 {
-            breaks.push(b);
+    let mut rule = Rule::default();
+    let mut values = Vec::new();
+    while let Some(p) = stack.pop() {
+        let m = 0.5 * (p.a + p.b);
+        let (left, right) = (eval(p.a, m), eval(m, p.b));
+        let whole = integral(p.a, p.b, &p.values);
+        let halves = integral(p.a, m, &left) + integral(m, p.b, &right);
+        if (whole - halves).abs() <= 1e-17 * scale || p.depth >= 40 {
+            let (c, hw) = (0.5 * (p.a + p.b), 0.5 * (p.b - p.a));
+            for ((&x, &w), &v) in gx.iter().zip(&gw).zip(&p.values) {
+                rule.nodes.push(c + hw * x);
+                rule.weights.push(hw * w);
+                values.push(v);
+            }
         } else {
-            stack.push((m, b, depth + 1));
-            stack.push((a, m, depth + 1));
+            let depth = p.depth + 1;
+            stack.push(Panel {
+                a: m,
+                b: p.b,
+                values: right,
+                depth,
+            });
+            stack.push(Panel {
+                a: p.a,
+                b: m,
+                values: left,
+                depth,
+            });
         }
     }
-    composite_rule(&breaks, points)
+    (rule, values)
 }
 
 /// $F$, $F'$, $F_1$, $F_2$ of one kernel on $[0, x_{\max}]$, extended to negative $x$ by parity
@@ -151,33 +208,22 @@ impl CosineTransform {
     pub fn with_rule(kernel: impl Fn(f64) -> f64, x_max: f64, spec: BetaRule) -> Self {
         let x_max = x_max.max(1e-6);
         let beta_max = truncation_point(&kernel);
-        let rule = beta_rule_with(&kernel, beta_max, x_max, spec);
+        let (rule, values) = beta_rule_values(&kernel, beta_max, x_max, spec);
         let weighted: Vec<f64> = rule
-            .nodes
+            .weights
             .iter()
-            .zip(&rule.weights)
-            .map(|(&b, &w)| w * kernel(b))
+            .zip(&values)
+            .map(|(w, k)| w * k)
             .collect();
         let panels = (x_max.ceil() as usize).max(1);
         let width = x_max * (1.0 + 1e-12) / panels as f64;
-        let mut series = Vec::with_capacity(panels);
-        let mut samples = 0;
-        for i in 0..panels {
-            let (a, b) = (width * i as f64, width * (i + 1) as f64);
-            let xs = ChebSeries::lobatto_points(a, b, DEGREE);
-            let values: Vec<f64> = xs
-                .iter()
-                .map(|&x| {
-                    rule.nodes
-                        .iter()
-                        .zip(&weighted)
-                        .map(|(&bt, &wk)| wk * (bt * x).cos())
-                        .sum()
-                })
+        let series: Vec<ChebSeries> =
+            jacobi_anger::panel_coefficients(&rule.nodes, &weighted, 0.5 * width, panels, DEGREE)
+                .into_iter()
+                .enumerate()
+                .map(|(i, c)| ChebSeries::from_coeffs(width * i as f64, width * (i + 1) as f64, c))
                 .collect();
-            samples += values.len();
-            series.push(ChebSeries::from_lobatto_values(a, b, &values));
-        }
+        let samples = panels * (DEGREE + 1);
         let value = PiecewiseCheb::new(width, series, vec![0.0; panels]);
         let derivative = value.derivative();
         let first = value.antiderivative();
@@ -244,7 +290,7 @@ impl CosineTransform {
         self.beta_max
     }
 
-    /// number of $x$ samples (each a $\beta$ quadrature), a measure of the build cost.
+    /// number of Chebyshev coefficients tabulated (panels times 21), a measure of the table size.
     pub fn samples(&self) -> usize {
         self.samples
     }
