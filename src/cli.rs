@@ -85,7 +85,7 @@ pub struct CoefficientsArgs {
     #[arg(long = "a-over-h", allow_hyphen_values = true)]
     pub a_over_h: String,
     /// target relative accuracy of the coefficients, in [1e-13, 1e-2].
-    #[arg(long, default_value = "1e-10", allow_hyphen_values = true)]
+    #[arg(long, default_value = "1e-8", allow_hyphen_values = true)]
     pub tolerance: String,
     /// also solve the no-slip tangential problem (initial compliance, paper section 3).
     #[arg(long)]

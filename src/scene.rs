@@ -113,7 +113,7 @@ pub struct Scene {
     pub surface_stresses: bool,
     /// the discretisation of the normal problem (`[solver] method`, default Nystrom).
     pub method: Method,
-    /// target relative accuracy (`[solver] tolerance`, default 1e-10).
+    /// target relative accuracy (`[solver] tolerance`, default 1e-8).
     pub tolerance: f64,
 }
 
@@ -263,7 +263,7 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
             ))
         }
     };
-    let tolerance = solver.tolerance.unwrap_or(1e-10);
+    let tolerance = solver.tolerance.unwrap_or(1e-8);
     if !(1e-13..=1e-3).contains(&tolerance) {
         return Err(Error::invalid(
             "solver.tolerance",

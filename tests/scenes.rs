@@ -247,13 +247,11 @@ proptest! {
 
 #[test]
 fn the_galerkin_method_gives_the_same_scene() {
-    let a = solve_scene(&scene(LAYERED), &tmp(), "m").unwrap();
-    let g = solve_scene(
-        &scene(&(LAYERED.to_string() + "[solver]\nmethod = \"galerkin\"\n")),
-        &tmp(),
-        "m",
-    )
-    .unwrap();
+    // both at 1e-11, two orders below the 1e-9 compared, so a failure is a disagreement of
+    // the methods and not of their tolerance
+    let tight = LAYERED.to_string() + "[solver]\ntolerance = 1e-11\n";
+    let a = solve_scene(&scene(&tight), &tmp(), "m").unwrap();
+    let g = solve_scene(&scene(&(tight + "method = \"galerkin\"\n")), &tmp(), "m").unwrap();
     assert!(g.plan[0].method.contains("galerkin"), "{:?}", g.plan);
     for (x, y) in [
         (a.contact_radius, g.contact_radius),

@@ -173,5 +173,9 @@ fn refuses_bad_stick_ratios_and_reports_non_convergence() {
     };
     let e = coated_contact::slip::solve_slip_galerkin_with(&p, 0.5, Approximation::Stiff, &tight)
         .unwrap_err();
-    assert!(format!("{e}").contains("Chebyshev"), "{e}");
+    let e = format!("{e}");
+    assert!(
+        e.contains("micro-slip Galerkin") && e.contains("did not converge"),
+        "{e}"
+    );
 }

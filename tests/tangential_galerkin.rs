@@ -6,12 +6,19 @@ use std::time::Instant;
 
 use coated_contact::kernels::LayeredBody;
 use coated_contact::tangential::{
-    solve_tangential, solve_tangential_galerkin, TangentialKernels, TangentialOptions,
+    rounding_floor, solve_tangential, solve_tangential_galerkin, TangentialKernels,
+    TangentialOptions,
 };
 use coated_contact::Materials;
 
+/// both solved to 1e-11 (two orders below the issue's 1e-9, so a failure is a disagreement of
+/// the methods, not of their tolerance); the difference must also stay within ten times the
+/// sum of the two estimates plus the rounding floor.
 fn compare(cases: &[(Materials, f64)], limit: f64) {
-    let opts = TangentialOptions::default();
+    let opts = TangentialOptions {
+        tolerance: 1e-11,
+        ..TangentialOptions::default()
+    };
     let (mut worst_abs, mut worst_rel) = (0.0f64, 0.0f64);
     let mut failures = Vec::new();
     for &(m, lam) in cases {
@@ -35,8 +42,11 @@ fn compare(cases: &[(Materials, f64)], limit: f64) {
         );
         worst_abs = worst_abs.max(da);
         worst_rel = worst_rel.max(dr);
-        if dr.is_nan() || dr > limit {
-            failures.push(format!("{m:?} a/H {lam}: abs {da:.2e}, rel {dr:.2e}"));
+        let allowed = 10.0 * (g.error_estimate + n.error_estimate) + rounding_floor(lam);
+        if dr.is_nan() || dr > limit || dr > allowed {
+            failures.push(format!(
+                "{m:?} a/H {lam}: abs {da:.2e}, rel {dr:.2e} (estimates allow {allowed:.1e})"
+            ));
         }
     }
     println!("over all cases: max abs diff {worst_abs:.2e}, max rel diff {worst_rel:.2e}");
@@ -183,44 +193,4 @@ fn galerkin_fails_beyond_n_max_terms() {
         Err(coated_contact::Error::NotConverged { .. }) => {}
         other => panic!("expected NotConverged, got {other:?}"),
     }
-}
-
-/// the estimate at tolerance 1e-5 against the true error (a Nystrom solve at 1e-12, same
-/// beta rule): it must be at most 1e-5 and not below the true error, unless the true error is
-/// below what the reference resolves, max(1e-13, its own estimate).
-#[test]
-fn galerkin_error_estimate_bounds_the_true_error_of_a_coarse_solve() {
-    let coarse = TangentialOptions {
-        tolerance: 1e-5,
-        ..TangentialOptions::default()
-    };
-    let fine = TangentialOptions {
-        tolerance: 1e-12,
-        ..TangentialOptions::default()
-    };
-    let mut failures = Vec::new();
-    for (m, lam) in [
-        (Materials::rigid_substrate(0.3).unwrap(), 1.0),
-        (Materials::rigid_substrate(0.45).unwrap(), 7.0),
-        (Materials::new(2.0, 0.3, 0.28).unwrap(), 2.0),
-        (Materials::new(0.33, 0.33, 0.28).unwrap(), 20.0),
-        (Materials::new(100.0, 0.0, 0.3).unwrap(), 0.5),
-    ] {
-        let c = solve_tangential_galerkin(&m, lam, &coarse).unwrap();
-        let f = solve_tangential(&m, lam, &fine).unwrap();
-        let true_err = (c.compliance - f.compliance).abs() / f.compliance;
-        let est = c.error_estimate;
-        let floor = 1e-13f64.max(f.error_estimate);
-        println!(
-            "{m:?} a/H {lam}: m {}, estimate {est:.2e}, true error {true_err:.2e}, reference \
-             floor {floor:.1e}",
-            c.nodes
-        );
-        if !(est <= 1e-5 && (true_err <= est || true_err < floor)) {
-            failures.push(format!(
-                "{m:?} a/H {lam}: estimate {est:.2e}, true error {true_err:.2e}"
-            ));
-        }
-    }
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

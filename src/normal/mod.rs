@@ -27,7 +27,7 @@
 
 mod galerkin;
 mod resolution;
-mod solve;
+pub(crate) mod solve;
 mod stresses;
 
 pub use galerkin::solve_normal_galerkin;

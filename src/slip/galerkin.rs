@@ -25,19 +25,20 @@
 //! (Gauss-Legendre, exact for the polynomial).
 //!
 //! # accuracy control
-//! $m$ starts at $\max(m_{\rm start}, \lceil4\lambda\gamma\rceil)$ and is doubled (the annulus
-//! rule refined with it) until the outputs of $m$ and $2m$ agree to the tolerance (relative;
-//! $\delta/f$ absolute) and the trailing coefficients of the $2m$ solution,
-//! $\max_{j\ge2m-3}(|a_j|,|b_j|)/\sum_j(|a_j|+|b_j|)$, are below it; the estimate is the larger.
-//! More than $m_{\rm max}$ terms fail with [`Error::NotConverged`]. The default tolerance,
-//! $10^{-9}$, is that of [`super::SlipOptions::default`].
+//! the shared loop of [`crate::fredholm::adaptive`]: $m$ starts at
+//! $\max(m_{\rm start}, \lceil4\lambda\gamma\rceil)$ and grows by half (the annulus rule
+//! refined with it) until the outputs of $m$ agree with the next $m$ to the tolerance
+//! (relative; $\delta/f$ absolute); the solution at $m$ is returned with that change as its
+//! error. More than $m_{\rm max}$ terms fail with [`Error::NotConverged`]. The default
+//! tolerance, $10^{-8}$, is that of [`super::SlipOptions::default`].
 
 use std::f64::consts::PI;
 
 use faer::Mat;
 
-use super::solve::{Approximation, SlipProblem, SlipSolution};
+use super::solve::{output_change, rounding_floor, Approximation, SlipProblem, SlipSolution};
 use crate::error::{Error, Result};
+use crate::fredholm::adaptive::refine;
 use crate::fredholm::chebyshev::{even, fejer_half, volterra_coefficients};
 use crate::fredholm::nystrom::solve_system;
 use crate::quadrature::gauss_legendre_on;
@@ -60,7 +61,7 @@ pub struct SlipGalerkinOptions {
 impl Default for SlipGalerkinOptions {
     fn default() -> Self {
         SlipGalerkinOptions {
-            tolerance: 1e-9,
+            tolerance: 1e-8,
             m_start: 8,
             m_max: 512,
             beta_rule: BetaRule::default(),
@@ -73,7 +74,17 @@ struct Level {
     delta_mu1_a_over_px: f64,
     center: f64,
     delta_over_f: f64,
-    tail: f64,
+}
+
+impl Level {
+    fn outputs(&self) -> [f64; 4] {
+        [
+            self.px_over_f_pz,
+            self.delta_mu1_a_over_px,
+            self.center,
+            self.delta_over_f,
+        ]
+    }
 }
 
 /// $\int_0^1 T_{2j}'(u)/u\,du$ for $j < m$ (Gauss-Legendre, exact: the integrand is an even
@@ -341,19 +352,11 @@ fn solve_level(
     let i_psi = 2.0 * cheb_int(&b) / gamma + psi_g / gamma;
     let i_phi3 = -gamma * phi_g + 2.0 * int_phi_annulus;
     let tau0 = -(i_x - 2.0 * f * i_phi + eps * i_psi + eps * delta * i_phi3) / (2.0 * PI).sqrt();
-    let scale: f64 = a.iter().chain(&b).map(|x| x.abs()).sum();
-    let from = m.saturating_sub(3);
-    let tail = a[from..]
-        .iter()
-        .chain(&b[from..])
-        .fold(0.0f64, |t, x| t.max(x.abs()))
-        / scale.max(f64::MIN_POSITIVE);
     let out = Level {
         px_over_f_pz: px / (f * pz),
         delta_mu1_a_over_px: 1.0 / px,
         center: tau0 * PI / px,
         delta_over_f: delta / f,
-        tail,
     };
     for x in [
         out.px_over_f_pz,
@@ -403,50 +406,23 @@ pub fn solve_slip_galerkin_with(
     }
     let kernels = kernels_of(problem, options.beta_rule);
     let lam = problem.normal().a_over_h;
-    let mut m = options
-        .m_start
-        .max(2)
-        .max((4.0 * lam * stick_ratio).ceil() as usize);
-    let mut coarse = solve_level(problem, kernels.as_ref(), stick_ratio, approximation, m)?;
-    loop {
-        let fine_m = 2 * m;
-        if fine_m > options.m_max {
-            return Err(Error::not_converged(
-                "micro-slip Galerkin solution",
-                format!(
-                    "no agreement to {:.0e} up to {} Chebyshev terms (c/a = {stick_ratio})",
-                    options.tolerance, options.m_max
-                ),
-            ));
-        }
-        let fine = solve_level(
-            problem,
-            kernels.as_ref(),
-            stick_ratio,
-            approximation,
-            fine_m,
-        )?;
-        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
-        let mut est = rel(coarse.px_over_f_pz, fine.px_over_f_pz)
-            .max(rel(coarse.delta_mu1_a_over_px, fine.delta_mu1_a_over_px))
-            .max(rel(coarse.center, fine.center))
-            .max(fine.tail);
-        if approximation == Approximation::Stiff {
-            est = est.max((coarse.delta_over_f - fine.delta_over_f).abs());
-        }
-        if est <= options.tolerance {
-            return Ok(SlipSolution {
-                stick_ratio,
-                approximation,
-                px_over_f_pz: fine.px_over_f_pz,
-                delta_mu1_a_over_px: fine.delta_mu1_a_over_px,
-                center_symmetric_shear: fine.center,
-                delta_over_f: fine.delta_over_f,
-                error_estimate: est,
-                nodes: fine_m,
-            });
-        }
-        coarse = fine;
-        m = fine_m;
-    }
+    let acc = refine(
+        "micro-slip Galerkin solution",
+        options
+            .m_start
+            .max(2)
+            .max((4.0 * lam * stick_ratio).ceil() as usize),
+        options.m_max,
+        options.tolerance,
+        rounding_floor(lam, stick_ratio),
+        |m| solve_level(problem, kernels.as_ref(), stick_ratio, approximation, m),
+        |a: &mut Level, b: &mut Level| Ok(output_change(a.outputs(), b.outputs(), approximation)),
+    )?;
+    Ok(SlipSolution::from_outputs(
+        acc.level.outputs(),
+        stick_ratio,
+        approximation,
+        acc.estimate,
+        acc.n,
+    ))
 }

@@ -29,4 +29,6 @@ mod galerkin;
 mod solve;
 
 pub use galerkin::{solve_slip_galerkin, solve_slip_galerkin_with, SlipGalerkinOptions};
-pub use solve::{Approximation, LoadState, SlipOptions, SlipProblem, SlipSolution, STICK_RANGE};
+pub use solve::{
+    rounding_floor, Approximation, LoadState, SlipOptions, SlipProblem, SlipSolution, STICK_RANGE,
+};

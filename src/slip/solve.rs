@@ -6,6 +6,7 @@ use std::f64::consts::PI;
 use faer::Mat;
 
 use crate::error::{Error, Result};
+use crate::fredholm::adaptive::refine;
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
 use crate::materials::{check_non_negative, Materials};
 use crate::normal::{solve_normal, NormalOptions, NormalSolution};
@@ -45,10 +46,10 @@ impl Approximation {
 /// accuracy controls of the slip solution.
 #[derive(Debug, Clone, Copy)]
 pub struct SlipOptions {
-    /// target relative accuracy of the outputs.
+    /// target relative accuracy of the outputs (default $10^{-8}$).
     pub tolerance: f64,
-    /// first number of half-range nodes in the stick circle (doubled until converged; the
-    /// annulus rule doubles with it, starting at twice this).
+    /// smallest first number of half-range nodes in the stick circle (grown by half until
+    /// converged; the annulus rule has twice as many).
     pub n_start: usize,
     /// largest number of stick-circle nodes.
     pub n_max: usize,
@@ -59,11 +60,60 @@ pub struct SlipOptions {
 impl Default for SlipOptions {
     fn default() -> Self {
         SlipOptions {
-            tolerance: 1e-9,
+            tolerance: 1e-8,
             n_start: 12,
             n_max: 512,
             beta_rule: BetaRule::default(),
         }
+    }
+}
+
+/// the rounding floor of the slip solvers: that of the tangential ones, amplified by $a/c$
+/// (the centre stress is a difference of terms of size $(a/c)^2$ whose rounding partly
+/// cancels: its error against Cattaneo-Mindlin is 5e-12 at $c/a = 0.05$, where $a/c$ gives
+/// 9e-13 and $(a/c)^2$ 2e-11; `tests/error_estimates.rs` checks small stick ratios).
+pub fn rounding_floor(a_over_h: f64, stick_ratio: f64) -> f64 {
+    crate::tangential::rounding_floor(a_over_h) / stick_ratio.min(1.0)
+}
+
+/// the first stick-circle resolution: about $3\lambda\gamma$ nodes resolve the kernels over
+/// the stick circle.
+pub(crate) fn start_resolution(n_start: usize, a_over_h: f64, stick_ratio: f64) -> usize {
+    n_start.max((3.0 * a_over_h * stick_ratio).ceil() as usize)
+}
+
+impl SlipSolution {
+    /// from the outputs `[px_over_f_pz, delta_mu1_a_over_px, center, delta_over_f]` of a level.
+    pub(crate) fn from_outputs(
+        o: [f64; 4],
+        stick_ratio: f64,
+        approximation: Approximation,
+        error_estimate: f64,
+        nodes: usize,
+    ) -> Self {
+        SlipSolution {
+            stick_ratio,
+            approximation,
+            px_over_f_pz: o[0],
+            delta_mu1_a_over_px: o[1],
+            center_symmetric_shear: o[2],
+            delta_over_f: o[3],
+            error_estimate,
+            nodes,
+        }
+    }
+}
+
+/// the largest change of the outputs $(P_x/fP_z, \Delta\mu_1a/P_x, $ centre shear,
+/// $\delta/f)$ between two levels, relative except for $\delta/f$ (stiff approximation only),
+/// which vanishes for a homogeneous pair and is judged against the scale 1.
+pub(crate) fn output_change(a: [f64; 4], b: [f64; 4], approximation: Approximation) -> f64 {
+    let rel = |x: f64, y: f64| (x - y).abs() / y.abs().max(1e-300);
+    let d = rel(a[0], b[0]).max(rel(a[1], b[1])).max(rel(a[2], b[2]));
+    if approximation == Approximation::Stiff {
+        d.max((a[3] - b[3]).abs())
+    } else {
+        d
     }
 }
 
@@ -82,7 +132,8 @@ pub struct SlipSolution {
     pub center_symmetric_shear: f64,
     /// $\delta/f$ (0 for the soft approximation).
     pub delta_over_f: f64,
-    /// largest relative change of the outputs between the last two resolutions.
+    /// error of the outputs: their largest change against the next finer resolution (the
+    /// returned solution is the coarser one), at least the rounding floor.
     pub error_estimate: f64,
     /// stick-circle nodes of the returned solution.
     pub nodes: usize,
@@ -109,6 +160,17 @@ struct Raw {
     f: f64,
 }
 
+impl Raw {
+    fn outputs(&self) -> [f64; 4] {
+        [
+            self.px_over_f_pz,
+            self.delta_mu1_a_over_px,
+            self.center,
+            self.delta_over_f,
+        ]
+    }
+}
+
 impl SlipProblem {
     /// prepares the problem (solves the normal contact).
     pub fn new(materials: &Materials, a_over_h: f64, options: &SlipOptions) -> Result<Self> {
@@ -117,7 +179,11 @@ impl SlipProblem {
             materials,
             a_over_h,
             &NormalOptions {
-                tolerance: options.tolerance.min(1e-10),
+                // two orders below the slip target (so the normal solution's error does not
+                // reach the slip outputs' estimate), but above the normal rounding floor
+                tolerance: (1e-2 * options.tolerance)
+                    .min(1e-10)
+                    .max(2.0 * crate::normal::rounding_floor(a_over_h)),
                 beta_rule: options.beta_rule,
                 ..NormalOptions::default()
             },
@@ -147,46 +213,22 @@ impl SlipProblem {
                 "a number strictly between 0 and 1",
             ));
         }
-        let mut n = self
-            .options
-            .n_start
-            .max((3.0 * self.a_over_h * stick_ratio).ceil() as usize);
-        let mut coarse = self.level(stick_ratio, approximation, n, 2 * n)?;
-        loop {
-            let fine_n = 2 * n;
-            if fine_n > self.options.n_max {
-                return Err(Error::not_converged(
-                    "micro-slip solution",
-                    format!(
-                        "no agreement to {:.0e} up to {} nodes (c/a = {stick_ratio})",
-                        self.options.tolerance, self.options.n_max
-                    ),
-                ));
-            }
-            let fine = self.level(stick_ratio, approximation, fine_n, 2 * fine_n)?;
-            let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
-            let mut est = rel(coarse.px_over_f_pz, fine.px_over_f_pz)
-                .max(rel(coarse.delta_mu1_a_over_px, fine.delta_mu1_a_over_px))
-                .max(rel(coarse.center, fine.center));
-            if approximation == Approximation::Stiff {
-                // delta/f vanishes for a homogeneous pair: judge it against the scale 1
-                est = est.max((coarse.delta_over_f - fine.delta_over_f).abs());
-            }
-            if est <= self.options.tolerance {
-                return Ok(SlipSolution {
-                    stick_ratio,
-                    approximation,
-                    px_over_f_pz: fine.px_over_f_pz,
-                    delta_mu1_a_over_px: fine.delta_mu1_a_over_px,
-                    center_symmetric_shear: fine.center,
-                    delta_over_f: fine.delta_over_f,
-                    error_estimate: est,
-                    nodes: fine_n,
-                });
-            }
-            coarse = fine;
-            n = fine_n;
-        }
+        let acc = refine(
+            "micro-slip solution",
+            start_resolution(self.options.n_start, self.a_over_h, stick_ratio),
+            self.options.n_max,
+            self.options.tolerance,
+            rounding_floor(self.a_over_h, stick_ratio),
+            |n| self.level(stick_ratio, approximation, n, 2 * n),
+            |a: &mut Raw, b: &mut Raw| Ok(output_change(a.outputs(), b.outputs(), approximation)),
+        )?;
+        Ok(SlipSolution::from_outputs(
+            acc.level.outputs(),
+            stick_ratio,
+            approximation,
+            acc.estimate,
+            acc.n,
+        ))
     }
 
     fn level(&self, gamma: f64, approx: Approximation, n: usize, m: usize) -> Result<Raw> {

@@ -37,12 +37,10 @@
 //! then $\int_0^1 X = \sum_j a_j/(1-4j^2)$ and $C_x\mu_1a = 1/(4\int_0^1 X)$.
 //!
 //! # accuracy control
-//! $m$ starts at $\max(8, n_{\rm start}, \lceil 4\lambda\rceil)$ and is doubled until (i) the
-//! compliances of $m$ and $2m$ agree to the tolerance and (ii) the trailing coefficients of
-//! the $2m$ expansion, $\max_{j\ge 2m-3}(|a_j|, |b_j|)/\sum_j(|a_j| + |b_j|)$, are below it too;
-//! the estimate reported is the larger of the two (as for the normal problem: pessimistic for
-//! the returned $2m$ solution, whose error falls geometrically in $m$). More than
-//! $n_{\rm max}$ terms fail with [`Error::NotConverged`].
+//! the shared loop of [`crate::fredholm::adaptive`]: $m$ starts where the Nystrom solver does
+//! and grows by half until the compliance of $m$ agrees with the next $m$ to the tolerance;
+//! the solution at $m$ is returned with that change as its error (it falls geometrically in
+//! $m$). More than $n_{\rm max}$ terms fail with [`Error::NotConverged`].
 //!
 //! # the result
 //! a [`TangentialSolution`] (so the surface and interface stresses work on it unchanged):
@@ -56,8 +54,9 @@ use faer::Mat;
 
 use super::kernels::TangentialKernels;
 use super::shape::EvenLegendre;
-use super::solve::{TangentialOptions, TangentialSolution};
+use super::solve::{rounding_floor, start_resolution, TangentialOptions, TangentialSolution};
 use crate::error::{Error, Result};
+use crate::fredholm::adaptive::refine;
 use crate::fredholm::chebyshev::{fejer_half, quadrature_sizes, volterra_coefficients};
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
 use crate::materials::{check_non_negative, Materials};
@@ -69,8 +68,6 @@ struct Level {
     a: Vec<f64>,
     /// coefficients of $Y$.
     b: Vec<f64>,
-    /// trailing coefficients relative to $\sum(|a_j| + |b_j|)$.
-    tail: f64,
 }
 
 /// the four Galerkin kernel matrices $(K^A, K^Q, K^B, K^D)$ for `m` unknowns.
@@ -166,18 +163,10 @@ fn solve_level(
             format!("non-physical result: integral of X = {integral_x}"),
         ));
     }
-    let scale: f64 = a.iter().chain(&b).map(|x| x.abs()).sum();
-    let from = m.saturating_sub(3);
-    let tail = a[from..]
-        .iter()
-        .chain(&b[from..])
-        .fold(0.0f64, |t, x| t.max(x.abs()))
-        / scale.max(f64::MIN_POSITIVE);
     Ok(Level {
         compliance: 1.0 / (4.0 * integral_x),
         a,
         b,
-        tail,
     })
 }
 
@@ -195,10 +184,10 @@ fn even_cheb_eval(c: &[f64], sigma: f64) -> f64 {
 }
 
 /// solves the no-slip tangential problem at $\lambda = a/H$ by the Chebyshev-Galerkin method
-/// of the module doc, doubling the number $m$ of even Chebyshev polynomials per unknown (from
-/// $\max(8, n_{\rm start}, \lceil 4\lambda\rceil)$ up to `options.n_max`) until the compliance
-/// of $m$ and $2m$ agrees to `options.tolerance` and the trailing coefficients are below it.
-/// `nodes` of the result is the final $m$.
+/// of the module doc, growing the number $m$ of even Chebyshev polynomials per unknown by half
+/// ([`crate::fredholm::adaptive`], from the Nystrom solver's start) until the compliance of
+/// $m$ agrees with the next $m$ to `options.tolerance`; the solution at $m$ is returned with
+/// that change as its estimate. `nodes` of the result is $m$.
 pub fn solve_tangential_galerkin(
     materials: &Materials,
     a_over_h: f64,
@@ -208,46 +197,33 @@ pub fn solve_tangential_galerkin(
     crate::trace::bump(|c| c.tangential += 1);
     let kernels = TangentialKernels::for_pair(materials, a_over_h, options.beta_rule);
     let nu = materials.nu1;
-    let mut m = 8usize
-        .max(options.n_start)
-        .max((4.0 * a_over_h).ceil() as usize);
-    let mut coarse = solve_level(nu, a_over_h, kernels.as_ref(), m)?;
-    loop {
-        let fine_m = 2 * m;
-        if fine_m > options.n_max {
-            return Err(Error::not_converged(
-                "tangential Galerkin solution",
-                format!(
-                    "no agreement to {:.0e} up to {} Chebyshev terms (a/H = {a_over_h})",
-                    options.tolerance, options.n_max
-                ),
-            ));
-        }
-        let fine = solve_level(nu, a_over_h, kernels.as_ref(), fine_m)?;
-        let change = (coarse.compliance - fine.compliance).abs() / fine.compliance;
-        let est = change.max(fine.tail);
-        if est <= options.tolerance {
-            let (s, w) = half_range_rule(fine_m);
-            let x: Vec<f64> = s.iter().map(|&t| even_cheb_eval(&fine.a, t)).collect();
-            let y: Vec<f64> = s.iter().map(|&t| even_cheb_eval(&fine.b, t)).collect();
-            let h: Vec<f64> = s.iter().zip(&y).map(|(t, y)| y / (t * t)).collect();
-            return Ok(TangentialSolution {
-                x_shape: EvenLegendre::through(&s, &w, &x),
-                y_shape: EvenLegendre::through(&s, &w, &y),
-                h_shape: EvenLegendre::through(&s, &w, &h),
-                materials: *materials,
-                a_over_h,
-                compliance: fine.compliance,
-                error_estimate: est,
-                nodes: fine_m,
-                sigma: s,
-                x,
-                y,
-            });
-        }
-        coarse = fine;
-        m = fine_m;
-    }
+    let acc = refine(
+        "tangential Galerkin solution",
+        start_resolution(a_over_h, options.n_start),
+        options.n_max,
+        options.tolerance,
+        rounding_floor(a_over_h),
+        |m| solve_level(nu, a_over_h, kernels.as_ref(), m),
+        |a: &mut Level, b: &mut Level| Ok((a.compliance - b.compliance).abs() / b.compliance),
+    )?;
+    let l = acc.level;
+    let (s, w) = half_range_rule(acc.n);
+    let x: Vec<f64> = s.iter().map(|&t| even_cheb_eval(&l.a, t)).collect();
+    let y: Vec<f64> = s.iter().map(|&t| even_cheb_eval(&l.b, t)).collect();
+    let h: Vec<f64> = s.iter().zip(&y).map(|(t, y)| y / (t * t)).collect();
+    Ok(TangentialSolution {
+        x_shape: EvenLegendre::through(&s, &w, &x),
+        y_shape: EvenLegendre::through(&s, &w, &y),
+        h_shape: EvenLegendre::through(&s, &w, &h),
+        materials: *materials,
+        a_over_h,
+        compliance: l.compliance,
+        error_estimate: acc.estimate,
+        nodes: acc.n,
+        sigma: s,
+        x,
+        y,
+    })
 }
 
 #[cfg(test)]

@@ -35,5 +35,5 @@ mod stresses;
 
 pub use galerkin::solve_tangential_galerkin;
 pub use kernels::TangentialKernels;
-pub use solve::{solve_tangential, TangentialOptions, TangentialSolution};
+pub use solve::{rounding_floor, solve_tangential, TangentialOptions, TangentialSolution};
 pub use stresses::{SurfaceShear, TangentialInterfaceStress};

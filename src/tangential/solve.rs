@@ -8,6 +8,7 @@ use faer::Mat;
 use super::kernels::TangentialKernels;
 use super::shape::EvenLegendre;
 use crate::error::{Error, Result};
+use crate::fredholm::adaptive::refine;
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
 use crate::materials::{check_non_negative, Materials};
 use crate::transform::BetaRule;
@@ -15,9 +16,10 @@ use crate::transform::BetaRule;
 /// accuracy controls of [`solve_tangential`].
 #[derive(Debug, Clone, Copy)]
 pub struct TangentialOptions {
-    /// target relative accuracy of the compliance.
+    /// target relative accuracy of the compliance (default $10^{-8}$).
     pub tolerance: f64,
-    /// first number of half-range nodes; doubled until converged.
+    /// smallest first resolution; the solver starts at least at $3\lambda + 4$ and grows by
+    /// half until converged.
     pub n_start: usize,
     /// largest number of nodes tried.
     pub n_max: usize,
@@ -28,7 +30,7 @@ pub struct TangentialOptions {
 impl Default for TangentialOptions {
     fn default() -> Self {
         TangentialOptions {
-            tolerance: 1e-10,
+            tolerance: 1e-8,
             n_start: 8,
             n_max: 2048,
             beta_rule: BetaRule::default(),
@@ -45,7 +47,8 @@ pub struct TangentialSolution {
     pub a_over_h: f64,
     /// the paper's Table 3 quantity $C_x\mu_1 a = 2\Delta\mu_1 a/P_x$.
     pub compliance: f64,
-    /// relative change of the compliance between the last two resolutions.
+    /// relative error of the compliance: its change against the next finer resolution (the
+    /// returned solution is the coarser one), at least the rounding floor.
     pub error_estimate: f64,
     /// half-range nodes of the returned solution.
     pub nodes: usize,
@@ -159,8 +162,23 @@ fn solve_level(
     })
 }
 
-/// solves the no-slip tangential problem at $\lambda = a/H$, doubling the resolution until the
-/// compliance of two successive resolutions agrees to `options.tolerance`.
+/// the rounding floor of the tangential solvers, $100\,\varepsilon\,(1 + \lambda)$, as for the
+/// normal ones ([`crate::normal::rounding_floor`]); `tests/error_estimates.rs` measures the
+/// errors that reach it.
+pub fn rounding_floor(a_over_h: f64) -> f64 {
+    crate::normal::rounding_floor(a_over_h)
+}
+
+/// the first resolution of the adaptive tangential solvers, as for the normal ones: the
+/// coupled kernels reach $10^{-8}$ from about $3\lambda + 4$ half-range nodes.
+pub(crate) fn start_resolution(a_over_h: f64, n_start: usize) -> usize {
+    crate::normal::solve::start_resolution(a_over_h, n_start)
+}
+
+/// solves the no-slip tangential problem at $\lambda = a/H$ to the relative accuracy
+/// `options.tolerance` of the compliance: the resolution grows by half
+/// ([`crate::fredholm::adaptive`]) until the compliance agrees with the next resolution, and
+/// that (coarser) solution is returned with the measured change as its estimate.
 pub fn solve_tangential(
     materials: &Materials,
     a_over_h: f64,
@@ -170,45 +188,29 @@ pub fn solve_tangential(
     crate::trace::bump(|c| c.tangential += 1);
     let kernels = TangentialKernels::for_pair(materials, a_over_h, options.beta_rule);
     let nu = materials.nu1;
-    // the coupled kernels need about 8 lambda half-range nodes for 10 digits: start at half
-    let mut n = options.n_start.max((4.0 * a_over_h).ceil() as usize).max(2);
-    let mut coarse = solve_level(nu, a_over_h, kernels.as_ref(), n)?;
-    loop {
-        let fine_n = 2 * n;
-        if fine_n > options.n_max {
-            return Err(Error::not_converged(
-                "tangential solution",
-                format!(
-                    "no agreement to {:.0e} up to {} nodes (a/H = {a_over_h})",
-                    options.tolerance, options.n_max
-                ),
-            ));
-        }
-        let fine = solve_level(nu, a_over_h, kernels.as_ref(), fine_n)?;
-        let est = (coarse.compliance - fine.compliance).abs() / fine.compliance;
-        if est <= options.tolerance {
-            let w = half_range_rule(fine_n).1;
-            let h: Vec<f64> = fine
-                .sigma
-                .iter()
-                .zip(&fine.y)
-                .map(|(s, y)| y / (s * s))
-                .collect();
-            return Ok(TangentialSolution {
-                x_shape: EvenLegendre::through(&fine.sigma, &w, &fine.x),
-                y_shape: EvenLegendre::through(&fine.sigma, &w, &fine.y),
-                h_shape: EvenLegendre::through(&fine.sigma, &w, &h),
-                materials: *materials,
-                a_over_h,
-                compliance: fine.compliance,
-                error_estimate: est,
-                nodes: fine_n,
-                sigma: fine.sigma,
-                x: fine.x,
-                y: fine.y,
-            });
-        }
-        coarse = fine;
-        n = fine_n;
-    }
+    let acc = refine(
+        "tangential solution",
+        start_resolution(a_over_h, options.n_start),
+        options.n_max,
+        options.tolerance,
+        rounding_floor(a_over_h),
+        |n| solve_level(nu, a_over_h, kernels.as_ref(), n),
+        |a: &mut Level, b: &mut Level| Ok((a.compliance - b.compliance).abs() / b.compliance),
+    )?;
+    let l = acc.level;
+    let w = half_range_rule(acc.n).1;
+    let h: Vec<f64> = l.sigma.iter().zip(&l.y).map(|(s, y)| y / (s * s)).collect();
+    Ok(TangentialSolution {
+        x_shape: EvenLegendre::through(&l.sigma, &w, &l.x),
+        y_shape: EvenLegendre::through(&l.sigma, &w, &l.y),
+        h_shape: EvenLegendre::through(&l.sigma, &w, &h),
+        materials: *materials,
+        a_over_h,
+        compliance: l.compliance,
+        error_estimate: acc.estimate,
+        nodes: acc.n,
+        sigma: l.sigma,
+        x: l.x,
+        y: l.y,
+    })
 }
