@@ -31,6 +31,7 @@ pub mod limits;
 pub mod materials;
 pub mod normal;
 pub mod plot;
+pub mod poisson;
 pub mod quadrature;
 pub mod reference;
 pub mod report;

@@ -12,9 +12,28 @@
 //!    \beta J_1(\beta\lambda\rho)\,d\beta . $$
 //! Checked against Huber's closed-form Hertz stresses for a homogeneous body
 //! ([`crate::limits::hertz::huber_stresses`]).
+//!
+//! # the fast route
+//! with the spectrum tabulated at the nodes $\beta_m$ of the $\beta$ rule,
+//! $\sigma_{zz} = \sum_m a_m J_0(\beta_m\lambda\rho)$ and
+//! $\sigma_{rz} = \sum_m b_m J_1(\beta_m\lambda\rho)$; Poisson's integrals
+//! ([`crate::poisson`]) give, with $r = \lambda\rho$,
+//! $$ \sigma_{zz} = \frac2\pi\int_0^{\pi/2} C(r\sin\theta)\,d\theta, \qquad
+//!    \sigma_{rz} = \frac2\pi\int_0^{\pi/2} \sin\theta\, S(r\sin\theta)\,d\theta, \qquad
+//!    C(x) = \sum_m a_m\cos\beta_m x,\quad S(x) = \sum_m b_m \sin\beta_m x, $$
+//! the discretised cosine transform of $\hat G s_{zz}\beta$ and sine transform of
+//! $-\hat G s_{xz}\beta$ (which vanishes like $\beta$ at $0$). $C$ and $S$ are analytic in
+//! $|\Im x| < 1$ (the spectrum decays like $e^{-\beta}$: the interface is at depth $H$); they
+//! are tabulated once per call on $[0, \lambda\rho_{\max}]$ and each radius costs a
+//! trapezoid rule in $\theta$ of about $12.5\,r$ Chebyshev evaluations. The Bessel sums
+//! stay as the slow twin [`NormalSolution::interface_stresses_direct`].
+//!
+//! the peaks: a 41-point grid on $[0, 1 + 4/\lambda]$ and golden-section refinement
+//! ([`crate::extremum::maximize`]) of each of $-\sigma_{zz}$ and $|\sigma_{rz}|$.
 
 use super::NormalSolution;
 use crate::extremum::maximize;
+use crate::poisson::{theta_intervals, PoissonRule, Trig, TrigTables};
 use crate::quadrature::{gauss_legendre_on, Rule};
 use crate::transform::{beta_rule, truncation_point};
 
@@ -72,7 +91,8 @@ impl NormalSolution {
         Spectrum { rule, zz, rz }
     }
 
-    fn stress_at(&self, sp: &Spectrum, rho: f64) -> InterfaceStress {
+    /// the Bessel sums at one radius (the slow twin).
+    fn stress_direct(&self, sp: &Spectrum, rho: f64) -> InterfaceStress {
         let lambda = self.a_over_h;
         let (mut n, mut s) = (0.0, 0.0);
         for (k, &b) in sp.rule.nodes.iter().enumerate() {
@@ -87,36 +107,91 @@ impl NormalSolution {
         }
     }
 
+    /// the tables $C$, $S$ of the fast route on $[0, \lambda\rho_{\max}]$.
+    fn tables(&self, sp: &Spectrum, rho_max: f64, rule: PoissonRule) -> TrigTables<2> {
+        TrigTables::new(
+            &sp.rule.nodes,
+            [&sp.zz, &sp.rz],
+            [Trig::Cos, Trig::Sin],
+            self.a_over_h * rho_max,
+            rule.degree,
+        )
+    }
+
+    /// the fast route at one radius ($|\rho| \le \rho_{\max}$ of the tables).
+    fn stress_fast(&self, tab: &TrigTables<2>, rho: f64, rule: PoissonRule) -> InterfaceStress {
+        let r = self.a_over_h * rho.abs();
+        let [n, s] = tab.hankel(r, [0, 1], theta_intervals(r, rule.theta_factor));
+        InterfaceStress {
+            rho,
+            normal: n,
+            shear: if rho < 0.0 { -s } else { s },
+        }
+    }
+
+    fn zero_stresses(rho: &[f64]) -> Vec<InterfaceStress> {
+        rho.iter()
+            .map(|&r| InterfaceStress {
+                rho: r,
+                normal: 0.0,
+                shear: 0.0,
+            })
+            .collect()
+    }
+
+    /// [`Self::interface_stresses`] with an explicit rule of the fast route (the convergence
+    /// tests compare [`PoissonRule::default`] with [`PoissonRule::refined`]).
+    pub fn interface_stresses_with_rule(
+        &self,
+        rho: &[f64],
+        rule: PoissonRule,
+    ) -> Vec<InterfaceStress> {
+        if self.a_over_h == 0.0 {
+            return Self::zero_stresses(rho);
+        }
+        let rho_max = rho.iter().fold(1.0f64, |m, r| m.max(r.abs()));
+        let sp = self.spectrum(rho_max);
+        let tab = self.tables(&sp, rho_max, rule);
+        rho.iter()
+            .map(|&r| self.stress_fast(&tab, r, rule))
+            .collect()
+    }
+
+    /// the slow twin of [`Self::interface_stresses`], used by tests: the same spectrum summed
+    /// against libm's Bessel functions at every radius.
+    pub fn interface_stresses_direct(&self, rho: &[f64]) -> Vec<InterfaceStress> {
+        if self.a_over_h == 0.0 {
+            return Self::zero_stresses(rho);
+        }
+        let rho_max = rho.iter().fold(1.0f64, |m, r| m.max(r.abs()));
+        let sp = self.spectrum(rho_max);
+        rho.iter().map(|&r| self.stress_direct(&sp, r)).collect()
+    }
+
     /// interface stresses at the radii `rho` ($r/a$), over the mean pressure; zero when
     /// $\lambda = 0$ (the interface is infinitely deep).
     pub fn interface_stresses(&self, rho: &[f64]) -> Vec<InterfaceStress> {
         crate::trace::bump(|c| c.stresses += 1);
-        if self.a_over_h == 0.0 {
-            return rho
-                .iter()
-                .map(|&r| InterfaceStress {
-                    rho: r,
-                    normal: 0.0,
-                    shear: 0.0,
-                })
-                .collect();
-        }
-        let rho_max = rho.iter().fold(1.0f64, |m, r| m.max(r.abs()));
-        let sp = self.spectrum(rho_max);
-        rho.iter().map(|&r| self.stress_at(&sp, r)).collect()
+        self.interface_stresses_with_rule(rho, PoissonRule::default())
     }
 
     /// the largest compressive interface normal stress $\max(-\sigma_{zz})$ and the largest
     /// interface shear $\max|\sigma_{rz}|$, over the mean pressure, with their radii:
-    /// `((rho_n, peak_normal), (rho_s, peak_shear))`.
+    /// `((rho_n, peak_normal), (rho_s, peak_shear))`, over $0 \le \rho \le 1 + 4/\lambda$.
     pub fn peak_interface_stresses(&self) -> ((f64, f64), (f64, f64)) {
         if self.a_over_h == 0.0 {
             return ((0.0, 0.0), (0.0, 0.0));
         }
+        let rule = PoissonRule::default();
         let rho_max = 1.0 + 4.0 / self.a_over_h;
         let sp = self.spectrum(rho_max);
-        let n = maximize(|r| -self.stress_at(&sp, r).normal, 0.0, rho_max, 81);
-        let s = maximize(|r| self.stress_at(&sp, r).shear.abs(), 0.0, rho_max, 161);
+        let tab = self.tables(&sp, rho_max, rule);
+        let at = |r: f64| self.stress_fast(&tab, r, rule);
+        let n = maximize(|r| -at(r).normal, 0.0, rho_max, PEAK_GRID);
+        let s = maximize(|r| at(r).shear.abs(), 0.0, rho_max, PEAK_GRID);
         (n, s)
     }
 }
+
+/// grid points of the peak search before golden-section refinement.
+pub(crate) const PEAK_GRID: usize = 41;

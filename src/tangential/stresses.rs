@@ -23,8 +23,25 @@
 //! the interface shear being $\tau_{zx} + i\tau_{zy} = s_0 + s_2e^{2i\theta}$ over $P_x/(\pi a^2)$.
 //! Checked by equilibrium ($\int\tau_{zx}\,dA = -P_x$) and, for a homogeneous body, against
 //! Cerruti's point-force field integrated over Mindlin's traction.
+//!
+//! # the fast route
+//! the three sums $\sum_m a_m J_n(\beta_m\lambda\rho)$ ($n = 0$ for $s_0$, $2$ for $s_2$, $1$
+//! for $\sigma_{zz}$) become, by Poisson's and Bessel's integrals ([`crate::poisson`]), with
+//! $r = \lambda\rho$,
+//! $$ s_0 = \frac2\pi\int_0^{\pi/2} C_0(r\sin\theta)\,d\theta,\quad
+//!    s_2 = \frac2\pi\int_0^{\pi/2}\cos2\theta\, C_2(r\sin\theta)\,d\theta,\quad
+//!    \frac{\sigma_{zz}}{\cos\theta} = \frac2\pi\int_0^{\pi/2}\sin\theta\, S_1(r\sin\theta)\,d\theta, $$
+//! $C_0, C_2$ the (discretised) cosine transforms of the $s_0$, $s_2$ spectra and $S_1$ the
+//! sine transform of the $\sigma_{zz}$ spectrum (which vanishes like $\beta$ at $0$), all
+//! tabulated once per call on $[0, \lambda\rho_{\max}]$. The Bessel sums stay as the slow twin
+//! [`TangentialSolution::interface_stresses_direct`].
+//!
+//! the peaks: a 41-point grid on $[0, 1 + 4/\lambda]$ and golden-section refinement
+//! ([`crate::extremum::maximize`]) of each of $|s_0|$, $|s_2|$, $|\sigma_{zz}|$.
 
 use super::TangentialSolution;
+use crate::extremum::maximize;
+use crate::poisson::{theta_intervals, PoissonRule, Trig, TrigTables};
 use crate::quadrature::{gauss_legendre_on, Rule};
 use crate::transform::{beta_rule, truncation_point};
 
@@ -155,19 +172,74 @@ impl TangentialSolution {
         Spectrum { rule, s0, s2, zz }
     }
 
+    fn zero_stresses(rho: &[f64]) -> Vec<TangentialInterfaceStress> {
+        rho.iter()
+            .map(|&r| TangentialInterfaceStress {
+                rho: r,
+                symmetric: 0.0,
+                asymmetric: 0.0,
+                normal: 0.0,
+            })
+            .collect()
+    }
+
+    /// the tables $C_0$, $C_2$, $S_1$ of the fast route on $[0, \lambda\rho_{\max}]$.
+    fn tables(&self, sp: &Spectrum, rho_max: f64, rule: PoissonRule) -> TrigTables<3> {
+        TrigTables::new(
+            &sp.rule.nodes,
+            [&sp.s0, &sp.s2, &sp.zz],
+            [Trig::Cos, Trig::Cos, Trig::Sin],
+            self.a_over_h * rho_max,
+            rule.degree,
+        )
+    }
+
+    /// the fast route at one radius ($|\rho| \le \rho_{\max}$ of the tables).
+    fn stress_fast(
+        &self,
+        tab: &TrigTables<3>,
+        rho: f64,
+        rule: PoissonRule,
+    ) -> TangentialInterfaceStress {
+        let r = self.a_over_h * rho.abs();
+        let [a, b, c] = tab.hankel(r, [0, 2, 1], theta_intervals(r, rule.theta_factor));
+        TangentialInterfaceStress {
+            rho,
+            symmetric: a,
+            asymmetric: b,
+            normal: if rho < 0.0 { -c } else { c },
+        }
+    }
+
     /// interface stresses at the radii `rho`; zero when $\lambda = 0$.
     pub fn interface_stresses(&self, rho: &[f64]) -> Vec<TangentialInterfaceStress> {
         crate::trace::bump(|c| c.stresses += 1);
+        self.interface_stresses_with_rule(rho, PoissonRule::default())
+    }
+
+    /// [`Self::interface_stresses`] with an explicit rule of the fast route (the convergence
+    /// tests compare [`PoissonRule::default`] with [`PoissonRule::refined`]).
+    pub fn interface_stresses_with_rule(
+        &self,
+        rho: &[f64],
+        rule: PoissonRule,
+    ) -> Vec<TangentialInterfaceStress> {
         if self.a_over_h == 0.0 {
-            return rho
-                .iter()
-                .map(|&r| TangentialInterfaceStress {
-                    rho: r,
-                    symmetric: 0.0,
-                    asymmetric: 0.0,
-                    normal: 0.0,
-                })
-                .collect();
+            return Self::zero_stresses(rho);
+        }
+        let rho_max = rho.iter().fold(1.0f64, |m, r| m.max(r.abs()));
+        let sp = self.spectrum(rho_max);
+        let tab = self.tables(&sp, rho_max, rule);
+        rho.iter()
+            .map(|&r| self.stress_fast(&tab, r, rule))
+            .collect()
+    }
+
+    /// the slow twin of [`Self::interface_stresses`], used by tests: the same spectrum summed
+    /// against libm's Bessel functions at every radius.
+    pub fn interface_stresses_direct(&self, rho: &[f64]) -> Vec<TangentialInterfaceStress> {
+        if self.a_over_h == 0.0 {
+            return Self::zero_stresses(rho);
         }
         let rho_max = rho.iter().fold(1.0f64, |m, r| m.max(r.abs()));
         let sp = self.spectrum(rho_max);
@@ -197,20 +269,18 @@ impl TangentialSolution {
         if self.a_over_h == 0.0 {
             return [(0.0, 0.0); 3];
         }
+        let rule = PoissonRule::default();
         let rho_max = 1.0 + 4.0 / self.a_over_h;
-        let grid: Vec<f64> = (0..=240).map(|k| rho_max * k as f64 / 240.0).collect();
-        let st = self.interface_stresses(&grid);
-        let mut out = [(0.0, 0.0); 3];
-        for s in &st {
-            for (k, v) in [s.symmetric.abs(), s.asymmetric.abs(), s.normal.abs()]
-                .iter()
-                .enumerate()
-            {
-                if *v > out[k].1 {
-                    out[k] = (s.rho, *v);
-                }
-            }
-        }
-        out
+        let sp = self.spectrum(rho_max);
+        let tab = self.tables(&sp, rho_max, rule);
+        let at = |r: f64| self.stress_fast(&tab, r, rule);
+        [
+            maximize(|r| at(r).symmetric.abs(), 0.0, rho_max, PEAK_GRID),
+            maximize(|r| at(r).asymmetric.abs(), 0.0, rho_max, PEAK_GRID),
+            maximize(|r| at(r).normal.abs(), 0.0, rho_max, PEAK_GRID),
+        ]
     }
 }
+
+/// grid points of the peak search before golden-section refinement.
+const PEAK_GRID: usize = 41;
