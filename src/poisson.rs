@@ -249,6 +249,47 @@ impl<const K: usize> TrigTables<K> {
     }
 }
 
+/// Gauss-Legendre rules on $[0, 1]$ in geometric sizes $24\cdot1.25^k$, with the values of
+/// `K` functions at their nodes (times the weights): the $t$ quadratures of the transforms
+/// $\hat G(\beta) = \int_0^1 G(t)\cos(\beta\lambda t)\,dt$ of the solutions, each node taking the
+/// smallest rule with at least the points it asks for.
+pub(crate) struct GaussBins<const K: usize> {
+    rules: Vec<(Vec<f64>, Vec<[f64; K]>)>,
+}
+
+impl<const K: usize> GaussBins<K> {
+    /// rules up to `n_max` points for the functions `f` ($t \mapsto [f_k(t)]$).
+    pub(crate) fn new(n_max: usize, f: impl Fn(f64) -> [f64; K]) -> Self {
+        let mut rules = Vec::new();
+        let mut n = 24usize;
+        loop {
+            let (t, w) = crate::quadrature::gauss_legendre_on(n, 0.0, 1.0);
+            let wf = t
+                .iter()
+                .zip(&w)
+                .map(|(&t, &w)| f(t).map(|v| w * v))
+                .collect();
+            rules.push((t, wf));
+            if n >= n_max {
+                break;
+            }
+            n = ((n as f64 * 1.25).ceil() as usize).min(n_max.max(n + 1));
+        }
+        GaussBins { rules }
+    }
+
+    /// nodes and weighted values of the smallest rule with at least `n` points (the largest
+    /// when none has).
+    pub(crate) fn rule(&self, n: usize) -> (&[f64], &[[f64; K]]) {
+        let r = self
+            .rules
+            .iter()
+            .find(|r| r.0.len() >= n)
+            .unwrap_or_else(|| self.rules.last().expect("one rule"));
+        (&r.0, &r.1)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -33,8 +33,8 @@
 
 use super::NormalSolution;
 use crate::extremum::maximize;
-use crate::poisson::{theta_intervals, PoissonRule, Trig, TrigTables};
-use crate::quadrature::{gauss_legendre_on, Rule};
+use crate::poisson::{theta_intervals, GaussBins, PoissonRule, Trig, TrigTables};
+use crate::quadrature::Rule;
 use crate::transform::{beta_rule, truncation_point};
 
 /// interface stresses at one radius, over the mean contact pressure $P_z/(\pi a^2)$.
@@ -67,22 +67,20 @@ impl NormalSolution {
         };
         let beta_max = truncation_point(&size).max(8.0);
         let rule = beta_rule(&size, beta_max, lambda * rho_max.max(1.0));
+        // the t rule of G^(beta) from beta lambda at each node (0.7 beta lambda + 24 points, as
+        // the former single rule at beta_max), plus half the degree of G
         let omega = beta_max * lambda;
-        let nt = (0.7 * omega).ceil() as usize + 24;
-        let (t, wt) = gauss_legendre_on(nt, 0.0, 1.0);
-        let gt: Vec<f64> = t
-            .iter()
-            .zip(&wt)
-            .map(|(&t, &w)| w * self.g.eval(t))
-            .collect();
+        let extra = self.g.coeffs().len() / 2 + 24;
+        let bins = GaussBins::<1>::new((0.7 * omega).ceil() as usize + extra, |t| [self.g.eval(t)]);
         let pref = lambda * lambda / (2.0 * self.integral_g);
         let mut zz = Vec::with_capacity(rule.len());
         let mut rz = Vec::with_capacity(rule.len());
         for (&b, &w) in rule.nodes.iter().zip(&rule.weights) {
+            let (t, gt) = bins.rule((0.7 * b * lambda).ceil() as usize + extra);
             let ghat: f64 = t
                 .iter()
-                .zip(&gt)
-                .map(|(&t, &g)| g * (b * lambda * t).cos())
+                .zip(gt)
+                .map(|(&t, g)| g[0] * (b * lambda * t).cos())
                 .sum();
             let (szz, sxz) = body.normal_interface(b);
             zz.push(pref * w * ghat * szz * b);

@@ -39,6 +39,11 @@ impl EvenLegendre {
         EvenLegendre { coeffs }
     }
 
+    /// the degree of the series.
+    pub(crate) fn degree(&self) -> usize {
+        self.coeffs.len().saturating_sub(1)
+    }
+
     /// value and derivative at `x`.
     pub fn eval(&self, x: f64) -> (f64, f64) {
         let (p, d) = legendre_with_derivative(self.coeffs.len(), x);

@@ -41,7 +41,7 @@
 
 use super::TangentialSolution;
 use crate::extremum::maximize;
-use crate::poisson::{theta_intervals, PoissonRule, Trig, TrigTables};
+use crate::poisson::{theta_intervals, GaussBins, PoissonRule, Trig, TrigTables};
 use crate::quadrature::{gauss_legendre_on, Rule};
 use crate::transform::{beta_rule, truncation_point};
 
@@ -69,12 +69,13 @@ pub struct TangentialInterfaceStress {
     pub normal: f64,
 }
 
-fn qf(x: f64) -> f64 {
+/// $\sin x/x - \cos x$ from $\sin x$, $\cos x$ (series below $10^{-3}$).
+fn qf_from(x: f64, sin: f64, cos: f64) -> f64 {
     if x.abs() < 1e-3 {
         let x2 = x * x;
         x2 / 3.0 - x2 * x2 / 30.0
     } else {
-        x.sin() / x - x.cos()
+        sin / x - cos
     }
 }
 
@@ -140,26 +141,22 @@ impl TangentialSolution {
         };
         let beta_max = truncation_point(&size).max(8.0);
         let rule = beta_rule(&size, beta_max, lambda * rho_max.max(1.0));
-        let nt = (0.7 * beta_max * lambda).ceil() as usize + 24;
-        let (t, wt) = gauss_legendre_on(nt, 0.0, 1.0);
-        let xt: Vec<f64> = t
-            .iter()
-            .zip(&wt)
-            .map(|(&t, &w)| w * self.x_shape.eval(t).0)
-            .collect();
-        let yt: Vec<f64> = t
-            .iter()
-            .zip(&wt)
-            .map(|(&t, &w)| w * t * t * self.h_shape.eval(t).0)
-            .collect();
+        // the t rule of X^c, Y^q from beta lambda at each node (0.7 beta lambda + 24 points, as
+        // the former single rule at beta_max), plus half the degree of the Legendre series
+        let extra = self.x_shape.degree().max(self.h_shape.degree()) / 2 + 24;
+        let bins = GaussBins::<2>::new((0.7 * beta_max * lambda).ceil() as usize + extra, |t| {
+            [self.x_shape.eval(t).0, t * t * self.h_shape.eval(t).0]
+        });
         let pref = lambda * lambda / (2.0 * self.integral_x());
         let (mut s0, mut s2, mut zz) = (Vec::new(), Vec::new(), Vec::new());
         for (&b, &w) in rule.nodes.iter().zip(&rule.weights) {
+            let (t, v) = bins.rule((0.7 * b * lambda).ceil() as usize + extra);
             let (mut xc, mut yq) = (0.0, 0.0);
             for k in 0..t.len() {
                 let arg = b * lambda * t[k];
-                xc += xt[k] * arg.cos();
-                yq += yt[k] * qf(arg);
+                let (sn, cs) = arg.sin_cos();
+                xc += v[k][0] * cs;
+                yq += v[k][1] * qf_from(arg, sn, cs);
             }
             let q0 = xc - eps * yq;
             let (szz, sxz) = body.tangential_interface(b);
