@@ -4,15 +4,44 @@
 
 /// $(x^*, f(x^*))$ maximising `f` on `[lo, hi]` sampled at `points` grid points.
 pub fn maximize(f: impl Fn(f64) -> f64, lo: f64, hi: f64, points: usize) -> (f64, f64) {
+    maximize_each(|x| [f(x)], lo, hi, points)[0]
+}
+
+/// [`maximize`] for each of `K` functions evaluated together (`f` returns all `K` values):
+/// one grid pass serves all of them, then each is refined on its own.
+pub fn maximize_each<const K: usize>(
+    f: impl Fn(f64) -> [f64; K],
+    lo: f64,
+    hi: f64,
+    points: usize,
+) -> [(f64, f64); K] {
     let m = points.max(3);
     let h = (hi - lo) / (m - 1) as f64;
-    let mut best = (0, f64::NEG_INFINITY);
+    let mut best = [(0usize, f64::NEG_INFINITY); K];
     for k in 0..m {
         let v = f(lo + h * k as f64);
-        if v > best.1 {
-            best = (k, v);
+        for (b, &vk) in best.iter_mut().zip(&v) {
+            if vk > b.1 {
+                *b = (k, vk);
+            }
         }
     }
+    let mut out = [(0.0, 0.0); K];
+    for (c, o) in out.iter_mut().enumerate() {
+        *o = refine(|x| f(x)[c], lo, hi, h, m, best[c]);
+    }
+    out
+}
+
+/// golden-section refinement around grid point `best.0` (value `best.1`).
+fn refine(
+    f: impl Fn(f64) -> f64,
+    lo: f64,
+    hi: f64,
+    h: f64,
+    m: usize,
+    best: (usize, f64),
+) -> (f64, f64) {
     let k = best.0;
     let (mut a, mut b) = (
         lo + h * k.saturating_sub(1) as f64,

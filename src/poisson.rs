@@ -132,12 +132,23 @@ impl<const K: usize> TrigTables<K> {
         let mut ct = vec![0.0; nb * (d + 1)];
         let mut st = vec![0.0; nb * (d + 1)];
         for (m, &b) in beta.iter().enumerate() {
-            for j in 0..=d {
+            // the Lobatto points are symmetric, t_{d-j} = -t_j: one sin_cos serves both
+            for j in 0..=d / 2 {
                 let (s, c) = (b * h * t[j]).sin_cos();
                 ct[m * (d + 1) + j] = c;
                 st[m * (d + 1) + j] = s;
+                ct[m * (d + 1) + d - j] = c;
+                st[m * (d + 1) + d - j] = -s;
+            }
+            if d % 2 == 0 {
+                ct[m * (d + 1) + d / 2] = 1.0;
+                st[m * (d + 1) + d / 2] = 0.0;
             }
         }
+        // e^{i b c_p} for the panel centres c_p = (2p + 1) h, by rotation through e^{2 i b h},
+        // restarted exactly every 8 panels (the drift of 8 complex products is a few ulps)
+        let steps: Vec<(f64, f64)> = beta.iter().map(|&b| (2.0 * b * h).sin_cos()).collect();
+        let mut phase: Vec<(f64, f64)> = vec![(0.0, 1.0); nb];
         let table: Vec<f64> = (0..2 * d)
             .map(|m| (PI * m as f64 / d as f64).cos())
             .collect();
@@ -149,7 +160,13 @@ impl<const K: usize> TrigTables<K> {
                 *v = [0.0; K];
             }
             for (m, &b) in beta.iter().enumerate() {
-                let (sc, cc) = (b * c).sin_cos();
+                let (sc, cc) = if p % 8 == 0 {
+                    (b * c).sin_cos()
+                } else {
+                    let ((s0, c0), (ss, cs)) = (phase[m], steps[m]);
+                    (s0 * cs + c0 * ss, c0 * cs - s0 * ss)
+                };
+                phase[m] = (sc, cc);
                 // cos b(c + h t) = cc ct - sc st,  sin b(c + h t) = sc ct + cc st
                 let mut ca = [0.0; K];
                 let mut cb = [0.0; K];
@@ -258,7 +275,7 @@ pub(crate) struct GaussBins<const K: usize> {
 }
 
 impl<const K: usize> GaussBins<K> {
-    /// rules up to `n_max` points for the functions `f` ($t \mapsto [f_k(t)]$).
+    /// rules up to the first size $\ge$ `n_max` for the functions `f` ($t \mapsto [f_k(t)]$).
     pub(crate) fn new(n_max: usize, f: impl Fn(f64) -> [f64; K]) -> Self {
         let mut rules = Vec::new();
         let mut n = 24usize;
@@ -273,7 +290,9 @@ impl<const K: usize> GaussBins<K> {
             if n >= n_max {
                 break;
             }
-            n = ((n as f64 * 1.25).ceil() as usize).min(n_max.max(n + 1));
+            // geometric sizes only (the last may exceed n_max): the same few rules serve every
+            // case from the Gauss-Legendre cache
+            n = (n as f64 * 1.25).ceil() as usize;
         }
         GaussBins { rules }
     }

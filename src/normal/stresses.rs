@@ -32,7 +32,7 @@
 //! ([`crate::extremum::maximize`]) of each of $-\sigma_{zz}$ and $|\sigma_{rz}|$.
 
 use super::NormalSolution;
-use crate::extremum::maximize;
+use crate::extremum::maximize_each;
 use crate::poisson::{theta_intervals, GaussBins, PoissonRule, Trig, TrigTables};
 use crate::quadrature::Rule;
 use crate::transform::{beta_rule, truncation_point};
@@ -185,8 +185,15 @@ impl NormalSolution {
         let sp = self.spectrum(rho_max);
         let tab = self.tables(&sp, rho_max, rule);
         let at = |r: f64| self.stress_fast(&tab, r, rule);
-        let n = maximize(|r| -at(r).normal, 0.0, rho_max, PEAK_GRID);
-        let s = maximize(|r| at(r).shear.abs(), 0.0, rho_max, PEAK_GRID);
+        let [n, s] = maximize_each(
+            |r| {
+                let st = at(r);
+                [-st.normal, st.shear.abs()]
+            },
+            0.0,
+            rho_max,
+            PEAK_GRID,
+        );
         (n, s)
     }
 }

@@ -1,6 +1,7 @@
 //! the cost study: error against time for both discretisations.
 
 use super::*;
+use crate::error::Error;
 
 /// the cases of the cost study: (label, materials, a/H).
 pub fn accuracy_cases() -> Vec<(String, Materials, f64)> {
@@ -35,6 +36,13 @@ pub struct CostPoint {
 /// tolerance 1e-12 with the refined beta rule. Writes `accuracy_vs_time.csv` and `.svg` and
 /// prints the cheapest resolution reaching 1e-8 and 1e-12 for each case and method.
 pub fn accuracy_study(out: &Path) -> Result<Vec<String>> {
+    let (points, mut findings) = measure_costs()?;
+    findings.extend(write_costs(&points, out)?);
+    Ok(findings)
+}
+
+/// the sweep of [`accuracy_study`]: every point, and the cheapest resolutions per case.
+pub fn measure_costs() -> Result<(Vec<CostPoint>, Vec<String>)> {
     use crate::transform::cache;
     let mut points = Vec::new();
     let mut findings = Vec::new();
@@ -103,6 +111,89 @@ pub fn accuracy_study(out: &Path) -> Result<Vec<String>> {
             ));
         }
     }
+    Ok((points, findings))
+}
+
+/// the committed measurement, `figures/accuracy_vs_time.csv` (written by
+/// `reproduce_accuracy` on the machine the README describes).
+pub fn committed_costs_path() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("figures/accuracy_vs_time.csv")
+}
+
+/// reads a cost-study CSV back (the columns [`write_costs`] writes).
+pub fn read_costs(path: &Path) -> Result<Vec<CostPoint>> {
+    let bad = |why: String| Error::invalid("accuracy_vs_time.csv", path.display(), &why);
+    let text = std::fs::read_to_string(path).map_err(|e| bad(format!("a readable file ({e})")))?;
+    let cases = accuracy_cases();
+    let mut points = Vec::new();
+    for (k, line) in text.lines().enumerate().skip(1) {
+        let v: Vec<f64> = line
+            .split(',')
+            .map(|x| x.trim().parse::<f64>())
+            .collect::<std::result::Result<_, _>>()
+            .map_err(|e| bad(format!("numbers on line {} ({e})", k + 1)))?;
+        let ok = v.len() == 5 && (v[0] as usize) < cases.len() && (v[1] == 0.0 || v[1] == 1.0);
+        if !ok {
+            return Err(bad(format!(
+                "5 columns with a known case on line {}",
+                k + 1
+            )));
+        }
+        points.push(CostPoint {
+            case: cases[v[0] as usize].0.clone(),
+            method: if v[1] == 0.0 {
+                Method::Nystrom
+            } else {
+                Method::Galerkin
+            },
+            n: v[2] as usize,
+            error: v[3],
+            seconds: v[4],
+        });
+    }
+    Ok(points)
+}
+
+/// `reproduce_all`'s cost figure: re-plotted from the committed measurement (timings are
+/// measurements of a machine, not results to recompute on every run; `reproduce_accuracy`
+/// re-measures). Checks that every case and method reached 1e-8 in the data.
+pub fn accuracy_replot(out: &Path) -> Result<Vec<String>> {
+    let path = committed_costs_path();
+    let points = read_costs(&path)?;
+    let mut findings = Vec::new();
+    for (label, _, _) in accuracy_cases() {
+        for method in [Method::Nystrom, Method::Galerkin] {
+            let reached = points
+                .iter()
+                .filter(|p| p.case == label && p.method == method)
+                .find(|p| p.error <= 1e-8);
+            match reached {
+                Some(p) => findings.push(format!(
+                    "{label}, {}: 1e-8 at n = {} in {:.3} ms (measured)",
+                    method.name(),
+                    p.n,
+                    p.seconds * 1e3
+                )),
+                None => {
+                    return Err(Error::not_converged(
+                        "cost study data",
+                        format!(
+                            "{label}, {}: no point reaches 1e-8 in {}",
+                            method.name(),
+                            path.display()
+                        ),
+                    ))
+                }
+            }
+        }
+    }
+    findings.extend(write_costs(&points, out)?);
+    Ok(findings)
+}
+
+/// writes `accuracy_vs_time.csv` and `.svg` from the points.
+pub fn write_costs(points: &[CostPoint], out: &Path) -> Result<Vec<String>> {
+    let mut findings = Vec::new();
     let rows: Vec<Vec<f64>> = points
         .iter()
         .map(|p| {

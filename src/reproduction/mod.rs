@@ -146,14 +146,19 @@ pub fn run_all() -> ExitCode {
         ("fig6", figure6),
         ("fig7", figure7),
         ("fig8", figure8),
-        ("accuracy_vs_time", accuracy_study),
+        ("accuracy_vs_time", accuracy_replot),
     ];
     for (name, job) in figures {
         let t = std::time::Instant::now();
         let r = job(&out).map(|_| (1, 0, 0));
+        let what = if name == "accuracy_vs_time" {
+            "re-plotted from the measured figures/accuracy_vs_time.csv; reproduce_accuracy re-measures"
+        } else {
+            "checked against the paper's text in REPORT.md"
+        };
         match r {
             Ok(_) => println!(
-                "{name:<8} written ({} checked against the paper's text in REPORT.md)  {:7.2} s",
+                "{name:<8} written ({}, {what})  {:7.2} s",
                 out.join(format!("{name}.svg")).display(),
                 t.elapsed().as_secs_f64()
             ),

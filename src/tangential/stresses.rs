@@ -40,7 +40,7 @@
 //! ([`crate::extremum::maximize`]) of each of $|s_0|$, $|s_2|$, $|\sigma_{zz}|$.
 
 use super::TangentialSolution;
-use crate::extremum::maximize;
+use crate::extremum::maximize_each;
 use crate::poisson::{theta_intervals, GaussBins, PoissonRule, Trig, TrigTables};
 use crate::quadrature::{gauss_legendre_on, Rule};
 use crate::transform::{beta_rule, truncation_point};
@@ -271,11 +271,15 @@ impl TangentialSolution {
         let sp = self.spectrum(rho_max);
         let tab = self.tables(&sp, rho_max, rule);
         let at = |r: f64| self.stress_fast(&tab, r, rule);
-        [
-            maximize(|r| at(r).symmetric.abs(), 0.0, rho_max, PEAK_GRID),
-            maximize(|r| at(r).asymmetric.abs(), 0.0, rho_max, PEAK_GRID),
-            maximize(|r| at(r).normal.abs(), 0.0, rho_max, PEAK_GRID),
-        ]
+        maximize_each(
+            |r| {
+                let st = at(r);
+                [st.symmetric.abs(), st.asymmetric.abs(), st.normal.abs()]
+            },
+            0.0,
+            rho_max,
+            PEAK_GRID,
+        )
     }
 }
 

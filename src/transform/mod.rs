@@ -371,7 +371,8 @@ pub mod cache {
         }
     }
 
-    /// a cached transform covering $[0, x_{\max}]$, built by `build(x_max)` when none does.
+    /// a cached transform covering $[0, x_{\max}]$, built by `build` for the next power of two
+    /// $\ge \max(4, x_{\max})$ when none does.
     pub fn get_or_build(
         key: Key,
         x_max: f64,
@@ -382,7 +383,9 @@ pub mod cache {
                 return t.clone();
             }
         }
-        let t = Arc::new(build(x_max));
+        // build for the next power of two (at least 4): a sweep of growing a/H rebuilds
+        // O(log) times instead of at every row, for at most twice the range asked for
+        let t = Arc::new(build(x_max.max(4.0).log2().ceil().exp2()));
         if let Ok(mut s) = store().lock() {
             s.retain(|(k, old)| !(*k == key && old.x_max() <= t.x_max()));
             if s.len() >= CAPACITY {
