@@ -63,8 +63,9 @@ pub struct Chart<'a> {
 /// canvas size used by [`Chart::write_svg`].
 pub const CHART_SIZE: (u32, u32) = (800, 560);
 
-/// the fixed palette: black, blue, red, green, orange, purple, brown, grey (cycling).
-pub const PALETTE: [RGBColor; 8] = [
+/// the fixed palette: black, blue, red, green, orange, purple, brown, grey, teal, magenta,
+/// olive, navy (cycling after 12: the cost figure has 10 curves).
+pub const PALETTE: [RGBColor; 12] = [
     RGBColor(0, 0, 0),
     RGBColor(0, 90, 200),
     RGBColor(210, 30, 30),
@@ -73,6 +74,10 @@ pub const PALETTE: [RGBColor; 8] = [
     RGBColor(130, 50, 170),
     RGBColor(140, 80, 30),
     RGBColor(128, 128, 128),
+    RGBColor(0, 150, 150),
+    RGBColor(200, 0, 140),
+    RGBColor(120, 120, 0),
+    RGBColor(0, 0, 110),
 ];
 
 /// the palette colour for series number `i` (cycling).
