@@ -1,9 +1,14 @@
 //! tangential and micro-slip costs: one no-slip solve, the whole of Table 3 (40 solves), one
-//! slip solve in each approximation, and Tables 4-6 (24 A + 24 B solves).
+//! slip solve in each approximation, Tables 4-6 (24 A + 24 B solves), and the whole paper
+//! (every table and figure of `reproduce_all`, written to a temporary directory).
 
 use std::hint::black_box;
 
-use coated_contact::reproduction::{slip_table, tangential_table};
+use coated_contact::normal::NormalOptions;
+use coated_contact::reproduction::{
+    accuracy_replot, figure2, figure3, figure4, figure5, figure6, figure7, figure8, normal_table,
+    slip_table, tangential_table,
+};
 use coated_contact::slip::{Approximation, SlipOptions, SlipProblem};
 use coated_contact::tangential::{solve_tangential, TangentialOptions};
 use coated_contact::transform::cache;
@@ -52,9 +57,38 @@ fn slip(c: &mut Criterion) {
     });
 }
 
+fn whole_paper(c: &mut Criterion) {
+    let out = std::env::temp_dir().join("coated-contact-bench");
+    std::fs::create_dir_all(&out).unwrap();
+    c.bench_function("whole_paper", |b| {
+        b.iter(|| {
+            cache::clear();
+            for t in ["table1", "table2"] {
+                black_box(normal_table(t, &NormalOptions::default()).unwrap());
+            }
+            black_box(tangential_table(&TangentialOptions::default()).unwrap());
+            for t in ["table4", "table5", "table6"] {
+                black_box(slip_table(t, &SlipOptions::default()).unwrap());
+            }
+            for job in [
+                figure2,
+                figure3,
+                figure4,
+                figure5,
+                figure6,
+                figure7,
+                figure8,
+                accuracy_replot,
+            ] {
+                black_box(job(&out).unwrap());
+            }
+        })
+    });
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(10);
-    targets = tangential, slip
+    targets = tangential, slip, whole_paper
 }
 criterion_main!(benches);
