@@ -83,14 +83,25 @@ fn compare(
     ratios: &[f64],
     timings: &mut (Duration, Duration),
 ) -> Vec<String> {
-    let p = SlipProblem::new(m, lam, &SlipOptions::default()).unwrap();
+    // both at 1e-11, two orders below the issue's 1e-9, so a failure is a disagreement of the
+    // methods, not of their tolerance
+    let tight = SlipOptions {
+        tolerance: 1e-11,
+        ..SlipOptions::default()
+    };
+    let tight_galerkin = coated_contact::slip::SlipGalerkinOptions {
+        tolerance: 1e-11,
+        ..Default::default()
+    };
+    let p = SlipProblem::new(m, lam, &tight).unwrap();
     let mut failures = Vec::new();
     for &g in ratios {
         for ap in BOTH {
             let t0 = Instant::now();
             let ny = p.solve(g, ap).unwrap();
             let t1 = Instant::now();
-            let ga = solve_slip_galerkin(&p, g, ap).unwrap();
+            let ga =
+                coated_contact::slip::solve_slip_galerkin_with(&p, g, ap, &tight_galerkin).unwrap();
             let t2 = Instant::now();
             timings.0 += t1 - t0;
             timings.1 += t2 - t1;
@@ -109,9 +120,12 @@ fn compare(
                 (t2 - t1).as_secs_f64() * 1e3,
                 (t1 - t0).as_secs_f64() * 1e3,
             );
-            if re.is_nan() || re > 1e-8 {
+            let allowed = 10.0 * (ga.error_estimate + ny.error_estimate)
+                + coated_contact::slip::rounding_floor(lam, g);
+            if re.is_nan() || re > 1e-9 || re > allowed {
                 failures.push(format!(
-                    "{label} a/H {lam} c/a {g} {ap:?}: max abs diff {ab:.2e}, max rel diff {re:.2e}\n  \
+                    "{label} a/H {lam} c/a {g} {ap:?}: max abs diff {ab:.2e}, max rel diff {re:.2e} \
+                     (estimates allow {allowed:.1e})\n  \
                      Galerkin {ga:?}\n  Nystrom  {ny:?}"
                 ));
             }

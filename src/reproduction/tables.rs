@@ -93,7 +93,7 @@ pub fn run_normal_table(name: &str) -> ExitCode {
             .solutions
             .iter()
             .fold(0.0f64, |m, s| m.max(s.error_estimate));
-        println!("largest error estimate of a row: {worst:.1e} (relative, N against 2N)");
+        println!("largest error estimate of a row: {worst:.1e} (relative: the returned resolution against the next)");
         let materials = table_materials(table)?;
         // the fine grid for the figure and the CSV
         let grid: Vec<f64> = (0..=100).map(|k| 0.05 * k as f64).collect();
@@ -234,7 +234,7 @@ pub fn run_tangential_table() -> ExitCode {
             .iter()
             .flatten()
             .fold(0.0f64, |m, s| m.max(s.error_estimate));
-        println!("largest error estimate of an entry: {worst:.1e} (relative, N against 2N)");
+        println!("largest error estimate of an entry: {worst:.1e} (relative: the returned resolution against the next)");
         let cases = table_cases(table)?;
         let grid: Vec<f64> = (0..=100).map(|k| 0.05 * k as f64).collect();
         let mut columns = vec![grid.clone()];
@@ -366,7 +366,7 @@ pub fn run_slip_table(name: &str) -> ExitCode {
         let worst = t.solutions.iter().fold(0.0f64, |m, (_, a, b)| {
             m.max(a.error_estimate).max(b.error_estimate)
         });
-        println!("largest error estimate of an entry: {worst:.1e} (N against 2N)");
+        println!("largest error estimate of an entry: {worst:.1e} (the returned resolution against the next)");
         let materials = table_materials(table)?;
         let problem = SlipProblem::new(&materials, table.a_over_h.unwrap_or(5.0), &options)?;
         let grid: Vec<f64> = (1..=49).map(|k| 0.02 * k as f64).collect();
