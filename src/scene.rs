@@ -553,6 +553,8 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                 files: vec![],
                 warnings: vec![],
             };
+            // (c/a, f) of a Cattaneo-Mindlin partial-slip state
+            let mut partial: Option<(f64, f64)> = None;
             if let Some(px) = scene.tangential_load {
                 r.tangential_compliance = Some((2.0 - nu) / (4.0 * mu * a));
                 if let Some(f) = scene.friction {
@@ -561,6 +563,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                         r.gross_sliding = Some(true);
                     } else {
                         let g = (1.0 - t).cbrt();
+                        partial = Some((g, f));
                         r.gross_sliding = Some(false);
                         r.stick_radius = Some(g * a);
                         r.tangential_displacement =
@@ -577,7 +580,15 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                     0.0
                 };
                 let s = solve_normal(&m, lam, &NormalOptions::default())?;
-                files.extend(stress_files(scene, &s, a, mu, out_dir, stem)?);
+                // the slip shear through the same machinery (its kernels vanish too); a stick
+                // circle within 1e-3 of the contact edge is drawn as full stick
+                let slip = match partial {
+                    Some((g, f)) if g > STICK_RANGE.0 && g < STICK_RANGE.1 => {
+                        Some((SlipProblem::new(&m, lam, &SlipOptions::default())?, g, f))
+                    }
+                    _ => None,
+                };
+                files.extend(stress_files(scene, &s, a, slip.as_ref(), out_dir, stem)?);
             }
             r
         }
@@ -605,6 +616,8 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                 files: vec![],
                 warnings: vec![],
             };
+            // the slip problem, stick ratio and friction coefficient of a partial-slip state
+            let mut slip: Option<(SlipProblem, f64, f64)> = None;
             if let Some(px) = scene.tangential_load {
                 let t = solve_tangential(
                     &m,
@@ -649,12 +662,13 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                             r.stick_radius = Some(sl.stick_ratio * a);
                             r.tangential_displacement =
                                 Some(2.0 * sl.delta_mu1_a_over_px * px / (mu1 * a));
+                            slip = Some((problem, sl.stick_ratio, f));
                         }
                     }
                 }
             }
             if scene.surface_stresses || scene.interface_stresses {
-                files.extend(stress_files(scene, &s, a, mu1, out_dir, stem)?);
+                files.extend(stress_files(scene, &s, a, slip.as_ref(), out_dir, stem)?);
             }
             r
         }
@@ -681,17 +695,18 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
     Ok(result)
 }
 
-/// the stress figures of a scene: surface pressure (and surface shear without slip under a
-/// tangential load) and interface stresses, in Pa, against r (m).
+/// the stress figures of a scene: surface pressure and interface stresses, in Pa, against
+/// r (m); under a tangential load the surface shear, without slip, or with partial slip (the
+/// soft approximation's $\tau_{zx}$ at the stick ratio found, with the friction bound $fp$,
+/// as in the paper's Fig. 7; `slip` holds the problem, $c/a$ and $f$).
 fn stress_files(
     scene: &Scene,
     s: &NormalSolution,
     a: f64,
-    mu1: f64,
+    slip: Option<&(SlipProblem, f64, f64)>,
     out_dir: &Path,
     stem: &str,
 ) -> Result<Vec<String>> {
-    let _ = mu1;
     let pm = scene.normal_load / (PI * a * a);
     let mut files = Vec::new();
     let tangential = match scene.tangential_load {
@@ -714,17 +729,45 @@ fn stress_files(
         if let Some((px, t)) = &tangential {
             let sh = t.surface_shear(&rho);
             let qm = px / (PI * a * a);
-            curves.push(Curve {
-                label: "shear without slip, symmetric part".to_string(),
-                points: sh.iter().map(|v| (v.rho * a, -v.symmetric * qm)).collect(),
-                dashed: true,
-            });
+            if slip.is_none() {
+                curves.push(Curve {
+                    label: "shear without slip, symmetric part".to_string(),
+                    points: sh.iter().map(|v| (v.rho * a, -v.symmetric * qm)).collect(),
+                    dashed: true,
+                });
+            }
             for (row, v) in rows.iter_mut().zip(&sh) {
                 row.push(v.symmetric * qm);
                 row.push(v.asymmetric * qm);
             }
-            header.push("shear_symmetric_pa");
-            header.push("shear_asymmetric_pa");
+            header.push("shear_no_slip_symmetric_pa");
+            header.push("shear_no_slip_asymmetric_pa");
+        }
+        if let Some((problem, stick_ratio, f)) = slip {
+            // tau_zx over f P_z/(pi a^2); in the slip annulus it is f times the pressure
+            let tau = problem.soft_shear_profile(*stick_ratio, &rho)?;
+            let fm = f * pm;
+            curves.push(Curve {
+                label: format!(
+                    "|tau_zx| with slip, soft approximation (c = {:.3e} m)",
+                    stick_ratio * a
+                ),
+                points: rho
+                    .iter()
+                    .zip(&tau)
+                    .map(|(r, v)| (r * a, v.abs() * fm))
+                    .collect(),
+                dashed: true,
+            });
+            curves.push(Curve {
+                label: "friction bound f p".to_string(),
+                points: rho.iter().zip(&p).map(|(r, p)| (r * a, f * p)).collect(),
+                dashed: false,
+            });
+            for (row, v) in rows.iter_mut().zip(&tau) {
+                row.push(v * fm);
+            }
+            header.push("shear_with_slip_tau_zx_pa");
         }
         files.extend(write_stress_figure(
             out_dir,

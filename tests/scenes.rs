@@ -303,3 +303,75 @@ fn a_contact_large_against_the_radius_is_flagged() {
     let small = solve_scene(&scene(LAYERED), &tmp(), "w").unwrap();
     assert!(small.warnings.is_empty());
 }
+
+/// with friction and partial slip the surface figure carries the slip shear (soft
+/// approximation), layered and homogeneous (Cattaneo-Mindlin through the same machinery)
+/// alike: nowhere above the friction bound f p (to 1e-8 of f p_max, the slip solve's target;
+/// in the annulus the profile is f p by construction), and below it in the stick circle.
+#[test]
+fn surface_figure_with_friction_shows_the_slip_shear_under_the_friction_bound() {
+    let homogeneous = r#"
+[bodies]
+sphere_radius = 0.01
+[coating]
+thickness = 0.0
+youngs_modulus = 210e9
+poisson_ratio = 0.3
+[substrate]
+youngs_modulus = 210e9
+poisson_ratio = 0.3
+[load]
+normal = 100.0
+tangential = 20.0
+friction = 0.5
+[output]
+surface_stresses = true
+"#;
+    let layered = LAYERED.to_string()
+        + "tangential = 5.0\nfriction = 0.3\n[output]\nsurface_stresses = true\n";
+    for (name, text) in [("slip_h", homogeneous.to_string()), ("slip_l", layered)] {
+        let s = scene(&text);
+        let out = tmp();
+        let r = solve_scene(&s, &out, name).unwrap();
+        let c = r.stick_radius.unwrap();
+        let f = s.friction.unwrap();
+        let csv = r
+            .files
+            .iter()
+            .find(|p| p.ends_with("_surface.csv"))
+            .unwrap();
+        let text = std::fs::read_to_string(csv).unwrap();
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = header
+            .iter()
+            .position(|h| *h == "shear_with_slip_tau_zx_pa")
+            .unwrap_or_else(|| panic!("{name}: no slip shear column in {header:?}"));
+        let (mut worst_excess, mut n_annulus, mut centre_margin) = (0.0f64, 0, f64::NAN);
+        for line in lines {
+            let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+            let (rr, p, tau) = (v[0], v[1], v[col].abs());
+            if rr > c {
+                n_annulus += 1;
+            }
+            if rr == 0.0 {
+                centre_margin = (f * p - tau) / (f * p);
+            }
+            worst_excess = worst_excess.max(tau - f * p);
+        }
+        let scale = f * r.peak_pressure;
+        println!(
+            "{name}: c/a {:.3}, annulus points {n_annulus}, largest excess over the bound {:.2e} \
+             of f p_max, centre shear {:.3} below the bound",
+            c / r.contact_radius,
+            worst_excess / scale,
+            centre_margin
+        );
+        assert!(n_annulus > 0, "{name}: no point in the slip annulus");
+        assert!(worst_excess <= 1e-8 * scale, "{name}: {worst_excess:.2e}");
+        assert!(
+            centre_margin > 0.05,
+            "{name}: the stick circle sticks ({centre_margin})"
+        );
+    }
+}
