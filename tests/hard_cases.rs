@@ -28,13 +28,16 @@ fn very_thin_layers_on_a_rigid_base_follow_the_thin_layer_asymptotics() {
             "deviation ratio {ratio:.3} (expected about 0.4)"
         );
     }
-    // tangential at a/H = 50 (1 s; at 100 the coupled system needs 1600 nodes and 30 s):
-    // the shear-spring deviation 1.17 H/a of tests/tangential.rs gives about 0.023
-    let t = solve_tangential(&m, 50.0, &TangentialOptions::default()).unwrap();
-    let spring = 2.0 / std::f64::consts::PI / 50.0;
+    // tangential at a/H = 100 (456 nodes, about 4 s in release): the shear-spring deviation
+    // 1.17 H/a of tests/tangential.rs gives about 0.0117; the bound 0.0025 is a fifth of it
+    // (the higher-order terms, like (H/a) ln(a/H) for the substrate limit, are not known)
+    let t = solve_tangential(&m, 100.0, &TangentialOptions::default()).unwrap();
+    assert!(t.error_estimate < 1e-8);
+    let spring = 2.0 / std::f64::consts::PI / 100.0;
     let dev = 1.0 - t.compliance / spring;
+    println!("tangential a/H = 100: deviation from the shear spring {dev:.5}");
     assert!(
-        dev > 0.0 && (dev - 1.17 / 50.0).abs() < 0.005,
+        dev > 0.0 && (dev - 1.17 / 100.0).abs() < 0.0025,
         "deviation {dev:.4}"
     );
 }
