@@ -330,7 +330,12 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
         };
         Ok(serde_json::to_string_pretty(&j).expect("serialisable"))
     } else {
-        let mut text = coefficient_table(&s);
+        let unit = if args.method.trim().eq_ignore_ascii_case("galerkin") {
+            "Chebyshev terms"
+        } else {
+            "Nystrom nodes"
+        };
+        let mut text = coefficient_table(&s, unit);
         if let Some(t) = &t {
             text.push_str(&format!(
                 "\ntangential, no slip: C_x mu1 a = 2 Delta mu1 a / P_x = {:.10}   (relative error estimate {:.1e})\n",
@@ -353,8 +358,9 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
     }
 }
 
-/// a readable table of one solution.
-pub fn coefficient_table(s: &NormalSolution) -> String {
+/// a readable table of one solution; `resolution` names the unit of `s.nodes` (Nystrom nodes
+/// or Chebyshev terms).
+pub fn coefficient_table(s: &NormalSolution, resolution: &str) -> String {
     let m = &s.materials;
     let sub = if m.is_rigid_substrate() {
         "rigid substrate".to_string()
@@ -368,7 +374,7 @@ pub fn coefficient_table(s: &NormalSolution) -> String {
          C1 (approach,       delta = C1 a^2/R)                     {:.10}\n\
          C2 (contact radius, a/R = C2 [2(1-nu1)Pz/(pi a^2 mu1)])   {:.10}\n\
          C3 (peak pressure,  p_max = C3 Pz/(pi a^2))               {:.10}   at r/a = {:.4}\n\
-         relative error estimate {:.1e} ({} Nystrom nodes; R is the effective radius of the pair)\n",
+         relative error estimate {:.1e} ({} {resolution}; R is the effective radius of the pair)\n",
         m.mu_ratio,
         m.nu1,
         s.a_over_h,
