@@ -375,14 +375,6 @@ pub fn coefficient_table(s: &NormalSolution, resolution: &str) -> String {
          C2 (contact radius, a/R = C2 [2(1-nu1)Pz/(pi a^2 mu1)])   {:.10}\n\
          C3 (peak pressure,  p_max = C3 Pz/(pi a^2))               {:.10}   at r/a = {:.4}\n\
          relative error estimate {:.1e} ({} {resolution}; R is the effective radius of the pair)\n",
-        m.mu_ratio,
-        m.nu1,
-        s.a_over_h,
-        s.c1,
-        s.c2,
-        s.c3,
-        s.peak_location,
-        s.error_estimate,
-        s.nodes
+        m.mu_ratio, m.nu1, s.a_over_h, s.c1, s.c2, s.c3, s.peak_location, s.error_estimate, s.nodes
     )
 }

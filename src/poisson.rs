@@ -60,6 +60,11 @@ pub struct PoissonRule {
     pub theta_factor: f64,
     /// degree of the Chebyshev series on each panel (width $\le 1$) of $x$.
     pub degree: usize,
+    /// the even Legendre series of the normal solution $G$ behind $\hat G(\beta)$
+    /// ([`crate::transform::legendre`]) has this many times the degree of its Chebyshev
+    /// series on $[0, 1]$, plus 16 (its even extension to $[-1, 1]$ needs about twice: with
+    /// one time the peaks of Fig. 4 moved by 2.5e-13, with two they agree with three to 1.6e-14).
+    pub moment_factor: usize,
 }
 
 impl Default for PoissonRule {
@@ -67,17 +72,19 @@ impl Default for PoissonRule {
         PoissonRule {
             theta_factor: 1.0,
             degree: 28,
+            moment_factor: 2,
         }
     }
 }
 
 impl PoissonRule {
     /// the second rule the convergence tests compare against: twice the $\theta$ intervals,
-    /// degree 36.
+    /// degree 36, three times the Legendre degree.
     pub fn refined() -> Self {
         PoissonRule {
             theta_factor: 2.0,
             degree: 36,
+            moment_factor: 3,
         }
     }
 }
@@ -263,49 +270,6 @@ impl<const K: usize> TrigTables<K> {
         }
         // (2/pi) * (pi / (2 m)) = 1/m
         acc.map(|v| v / m as f64)
-    }
-}
-
-/// Gauss-Legendre rules on $[0, 1]$ in geometric sizes $24\cdot1.25^k$, with the values of
-/// `K` functions at their nodes (times the weights): the $t$ quadratures of the transforms
-/// $\hat G(\beta) = \int_0^1 G(t)\cos(\beta\lambda t)\,dt$ of the solutions, each node taking the
-/// smallest rule with at least the points it asks for.
-pub(crate) struct GaussBins<const K: usize> {
-    rules: Vec<(Vec<f64>, Vec<[f64; K]>)>,
-}
-
-impl<const K: usize> GaussBins<K> {
-    /// rules up to the first size $\ge$ `n_max` for the functions `f` ($t \mapsto [f_k(t)]$).
-    pub(crate) fn new(n_max: usize, f: impl Fn(f64) -> [f64; K]) -> Self {
-        let mut rules = Vec::new();
-        let mut n = 24usize;
-        loop {
-            let (t, w) = crate::quadrature::gauss_legendre_on(n, 0.0, 1.0);
-            let wf = t
-                .iter()
-                .zip(&w)
-                .map(|(&t, &w)| f(t).map(|v| w * v))
-                .collect();
-            rules.push((t, wf));
-            if n >= n_max {
-                break;
-            }
-            // geometric sizes only (the last may exceed n_max): the same few rules serve every
-            // case from the Gauss-Legendre cache
-            n = (n as f64 * 1.25).ceil() as usize;
-        }
-        GaussBins { rules }
-    }
-
-    /// nodes and weighted values of the smallest rule with at least `n` points (the largest
-    /// when none has).
-    pub(crate) fn rule(&self, n: usize) -> (&[f64], &[[f64; K]]) {
-        let r = self
-            .rules
-            .iter()
-            .find(|r| r.0.len() >= n)
-            .unwrap_or_else(|| self.rules.last().expect("one rule"));
-        (&r.0, &r.1)
     }
 }
 

@@ -33,8 +33,9 @@
 
 use super::NormalSolution;
 use crate::extremum::maximize_each;
-use crate::poisson::{theta_intervals, GaussBins, PoissonRule, Trig, TrigTables};
+use crate::poisson::{theta_intervals, PoissonRule, Trig, TrigTables};
 use crate::quadrature::Rule;
+use crate::transform::legendre::{spherical_bessel_table, LegendreSeries};
 use crate::transform::{beta_rule, truncation_point};
 
 /// interface stresses at one radius, over the mean contact pressure $P_z/(\pi a^2)$.
@@ -58,7 +59,7 @@ struct Spectrum {
 }
 
 impl NormalSolution {
-    fn spectrum(&self, rho_max: f64) -> Spectrum {
+    fn spectrum(&self, rho_max: f64, poisson: PoissonRule) -> Spectrum {
         let lambda = self.a_over_h;
         let body = self.body;
         let size = move |b: f64| {
@@ -67,21 +68,17 @@ impl NormalSolution {
         };
         let beta_max = truncation_point(&size).max(8.0);
         let rule = beta_rule(&size, beta_max, lambda * rho_max.max(1.0));
-        // the t rule of G^(beta) from beta lambda at each node (0.7 beta lambda + 24 points, as
-        // the former single rule at beta_max), plus half the degree of G
-        let omega = beta_max * lambda;
-        let extra = self.g.coeffs().len() / 2 + 24;
-        let bins = GaussBins::<1>::new((0.7 * omega).ceil() as usize + extra, |t| [self.g.eval(t)]);
+        // G^(beta) in closed form from the even Legendre series of G
+        // (crate::transform::legendre), of the degree `poisson.moment_factor` sets
+        let degree = poisson.moment_factor * self.g.coeffs().len() + 16;
+        let g_l = LegendreSeries::even_from(|t| self.g.eval(t), degree);
+        let mut j = vec![0.0; g_l.coeffs.len()];
         let pref = lambda * lambda / (2.0 * self.integral_g);
         let mut zz = Vec::with_capacity(rule.len());
         let mut rz = Vec::with_capacity(rule.len());
         for (&b, &w) in rule.nodes.iter().zip(&rule.weights) {
-            let (t, gt) = bins.rule((0.7 * b * lambda).ceil() as usize + extra);
-            let ghat: f64 = t
-                .iter()
-                .zip(gt)
-                .map(|(&t, g)| g[0] * (b * lambda * t).cos())
-                .sum();
+            spherical_bessel_table(b * lambda, &mut j);
+            let (ghat, _) = g_l.moments(&j);
             let (szz, sxz) = body.normal_interface(b);
             zz.push(pref * w * ghat * szz * b);
             rz.push(-pref * w * ghat * sxz * b);
@@ -148,7 +145,7 @@ impl NormalSolution {
             return Self::zero_stresses(rho);
         }
         let rho_max = rho.iter().fold(1.0f64, |m, r| m.max(r.abs()));
-        let sp = self.spectrum(rho_max);
+        let sp = self.spectrum(rho_max, rule);
         let tab = self.tables(&sp, rho_max, rule);
         rho.iter()
             .map(|&r| self.stress_fast(&tab, r, rule))
@@ -162,7 +159,7 @@ impl NormalSolution {
             return Self::zero_stresses(rho);
         }
         let rho_max = rho.iter().fold(1.0f64, |m, r| m.max(r.abs()));
-        let sp = self.spectrum(rho_max);
+        let sp = self.spectrum(rho_max, PoissonRule::default());
         rho.iter().map(|&r| self.stress_direct(&sp, r)).collect()
     }
 
@@ -182,7 +179,7 @@ impl NormalSolution {
         }
         let rule = PoissonRule::default();
         let rho_max = 1.0 + 4.0 / self.a_over_h;
-        let sp = self.spectrum(rho_max);
+        let sp = self.spectrum(rho_max, rule);
         let tab = self.tables(&sp, rho_max, rule);
         let at = |r: f64| self.stress_fast(&tab, r, rule);
         let [n, s] = maximize_each(

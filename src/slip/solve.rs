@@ -272,13 +272,15 @@ impl SlipProblem {
                 let p = lam * rows[i];
                 for j in 0..nc {
                     let q = lam * cols[j];
-                    let (cl, ct) = k.c(p, q);
-                    kxx[(i, j)] = two_pi * ((1.0 - nu) * cl + ct);
                     if need_all {
-                        let [_, (ql, qt), (bl, bt), (dl, dt)] = k.all(p, q);
+                        let [(cl, ct), (ql, qt), (bl, bt), (dl, dt)] = k.all(p, q);
+                        kxx[(i, j)] = two_pi * ((1.0 - nu) * cl + ct);
                         kxy[(i, j)] = -two_pi * c_nu * (ql - qt);
                         kyx[(i, j)] = -two_pi * ((1.0 - nu) * bl - bt);
                         kyy[(i, j)] = two_pi * c_nu * (dl + dt);
+                    } else {
+                        let (cl, ct) = k.c(p, q);
+                        kxx[(i, j)] = two_pi * ((1.0 - nu) * cl + ct);
                     }
                 }
             }

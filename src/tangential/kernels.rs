@@ -58,7 +58,10 @@ impl TangentialKernels {
 
     /// $\mathcal C(p, q) = \int_0^\infty K\cos\beta p\cos\beta q\,d\beta$.
     pub fn c(&self, p: f64, q: f64) -> Pair {
-        self.both(|t| 0.5 * (t.value(p + q) + t.value(p - q)))
+        self.both(|t| {
+            let (a, b) = t.value_pair(p + q, p - q);
+            0.5 * (a + b)
+        })
     }
 
     /// $\mathcal Q(p, q) = \int_0^\infty K\cos\beta p\,\mathrm{qf}(\beta q)\,d\beta$.

@@ -39,9 +39,9 @@ impl EvenLegendre {
         EvenLegendre { coeffs }
     }
 
-    /// the degree of the series.
-    pub(crate) fn degree(&self) -> usize {
-        self.coeffs.len().saturating_sub(1)
+    /// the Legendre coefficients $c_0, c_1, \dots$ (the odd ones zero).
+    pub(crate) fn coeffs(&self) -> &[f64] {
+        &self.coeffs
     }
 
     /// value and derivative at `x`.

@@ -41,8 +41,9 @@
 
 use super::TangentialSolution;
 use crate::extremum::maximize_each;
-use crate::poisson::{theta_intervals, GaussBins, PoissonRule, Trig, TrigTables};
+use crate::poisson::{theta_intervals, PoissonRule, Trig, TrigTables};
 use crate::quadrature::{gauss_legendre_on, Rule};
+use crate::transform::legendre::{spherical_bessel_table, LegendreSeries};
 use crate::transform::{beta_rule, truncation_point};
 
 /// surface shear components at one radius, over $P_x/(\pi a^2)$.
@@ -67,16 +68,6 @@ pub struct TangentialInterfaceStress {
     pub asymmetric: f64,
     /// $\sigma_{zz}/\cos\theta$.
     pub normal: f64,
-}
-
-/// $\sin x/x - \cos x$ from $\sin x$, $\cos x$ (series below $10^{-3}$).
-fn qf_from(x: f64, sin: f64, cos: f64) -> f64 {
-    if x.abs() < 1e-3 {
-        let x2 = x * x;
-        x2 / 3.0 - x2 * x2 / 30.0
-    } else {
-        sin / x - cos
-    }
 }
 
 struct Spectrum {
@@ -141,23 +132,27 @@ impl TangentialSolution {
         };
         let beta_max = truncation_point(&size).max(8.0);
         let rule = beta_rule(&size, beta_max, lambda * rho_max.max(1.0));
-        // the t rule of X^c, Y^q from beta lambda at each node (0.7 beta lambda + 24 points, as
-        // the former single rule at beta_max), plus half the degree of the Legendre series
-        let extra = self.x_shape.degree().max(self.h_shape.degree()) / 2 + 24;
-        let bins = GaussBins::<2>::new((0.7 * beta_max * lambda).ceil() as usize + extra, |t| {
-            [self.x_shape.eval(t).0, t * t * self.h_shape.eval(t).0]
-        });
+        // X^c and Y^q in closed form from the Legendre series of X, t h and t^2 h
+        // (crate::transform::legendre): Y^q = (1/w) int t h sin(w t) - int t^2 h cos(w t)
+        let x_l = LegendreSeries {
+            coeffs: self.x_shape.coeffs().to_vec(),
+        };
+        let th = LegendreSeries {
+            coeffs: self.h_shape.coeffs().to_vec(),
+        }
+        .times_t();
+        let t2h = th.times_t();
+        let len = x_l.coeffs.len().max(t2h.coeffs.len());
+        let mut j = vec![0.0; len];
         let pref = lambda * lambda / (2.0 * self.integral_x());
         let (mut s0, mut s2, mut zz) = (Vec::new(), Vec::new(), Vec::new());
         for (&b, &w) in rule.nodes.iter().zip(&rule.weights) {
-            let (t, v) = bins.rule((0.7 * b * lambda).ceil() as usize + extra);
-            let (mut xc, mut yq) = (0.0, 0.0);
-            for k in 0..t.len() {
-                let arg = b * lambda * t[k];
-                let (sn, cs) = arg.sin_cos();
-                xc += v[k][0] * cs;
-                yq += v[k][1] * qf_from(arg, sn, cs);
-            }
+            let omega = b * lambda;
+            spherical_bessel_table(omega, &mut j);
+            let (xc, _) = x_l.moments(&j);
+            let (_, th_sin) = th.moments(&j);
+            let (t2h_cos, _) = t2h.moments(&j);
+            let yq = th_sin / omega - t2h_cos;
             let q0 = xc - eps * yq;
             let (szz, sxz) = body.tangential_interface(b);
             let (rl, rt) = (-sxz, body.transverse_interface(b));

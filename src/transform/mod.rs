@@ -21,6 +21,7 @@
 
 mod chebyshev;
 pub mod jacobi_anger;
+pub mod legendre;
 
 pub use chebyshev::{ChebSeries, PiecewiseCheb};
 
@@ -364,6 +365,23 @@ pub mod cache {
         )
     }
 
+    #[cfg(test)]
+    mod tests {
+        #[test]
+        fn build_ranges_cover_the_request_with_bounded_overshoot() {
+            assert_eq!(super::build_range(0.4), 4.0);
+            assert_eq!(super::build_range(10.0), 12.0);
+            assert_eq!(super::build_range(12.0), 12.0);
+            assert_eq!(super::build_range(40.0), 48.0);
+            let mut x = 0.01;
+            while x < 1e3 {
+                let b = super::build_range(x);
+                assert!(b >= x && b <= 1.5 * x.max(4.0) + 1e-12, "{x} -> {b}");
+                x *= 1.1;
+            }
+        }
+    }
+
     /// empties the cache (benchmarks use it to measure cold solves).
     pub fn clear() {
         if let Ok(mut s) = store().lock() {
@@ -371,8 +389,18 @@ pub mod cache {
         }
     }
 
-    /// a cached transform covering $[0, x_{\max}]$, built by `build` for the next power of two
-    /// $\ge \max(4, x_{\max})$ when none does.
+    /// the range a transform is built for when $[0, x_{\max}]$ is asked: $x_{\max}$ rounded up
+    /// to a multiple of $q = 2^{\lfloor\log_2\max(4, x_{\max})\rfloor - 1}$ (at least 4), so
+    /// a sweep of growing $a/H$ rebuilds $O(\log)$ times instead of at every row (each rebuild
+    /// grows the range by a quarter at least), while a single solve pays for at most half again
+    /// its range (10 becomes 12, 40 becomes 48).
+    pub fn build_range(x_max: f64) -> f64 {
+        let q = x_max.max(4.0).log2().floor().exp2() / 2.0;
+        ((x_max / q).ceil() * q).max(4.0)
+    }
+
+    /// a cached transform covering $[0, x_{\max}]$, built by `build` for
+    /// [`build_range`]`(x_max)` when none does.
     pub fn get_or_build(
         key: Key,
         x_max: f64,
@@ -383,9 +411,7 @@ pub mod cache {
                 return t.clone();
             }
         }
-        // build for the next power of two (at least 4): a sweep of growing a/H rebuilds
-        // O(log) times instead of at every row, for at most twice the range asked for
-        let t = Arc::new(build(x_max.max(4.0).log2().ceil().exp2()));
+        let t = Arc::new(build(build_range(x_max)));
         if let Ok(mut s) = store().lock() {
             s.retain(|(k, old)| !(*k == key && old.x_max() <= t.x_max()));
             if s.len() >= CAPACITY {
