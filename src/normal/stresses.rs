@@ -5,7 +5,8 @@
 //! $\sigma_{xz}(H) = i s_{xz} p$), superposition over directions gives
 //! $\sigma_{zz}(r, H) = \int_0^\infty P\, s_{zz}\, \xi J_0(\xi r)\,d\xi$ and
 //! $\sigma_{rz}(r, H) = -\int_0^\infty P\, s_{xz}\, \xi J_1(\xi r)\,d\xi$. In the units of the
-//! mean pressure $P_z/(\pi a^2)$, with $\hat G(\beta) = \int_0^1 G(\tau)\cos(\beta\lambda\tau)\,d\tau$:
+//! mean pressure $P_z/(\pi a^2)$, with $\hat G(\beta) = \int_0^1 G(\tau)\cos(\beta\lambda\tau)\,d\tau$
+//! (exact for the even Legendre series of $G$, [`crate::transform::legendre`]):
 //! $$ \frac{\sigma_{zz}}{P_z/\pi a^2} = \frac{\lambda^2}{2\int_0^1 G}\int_0^\infty \hat G\, s_{zz}\,
 //!    \beta J_0(\beta\lambda\rho)\,d\beta, \qquad
 //!    \frac{\sigma_{rz}}{P_z/\pi a^2} = -\frac{\lambda^2}{2\int_0^1 G}\int_0^\infty \hat G\, s_{xz}\,

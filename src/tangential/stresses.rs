@@ -21,6 +21,9 @@
 //!    s_2(\rho) = -\frac{\lambda^2}{2\int X}\int_0^\infty[a_H\hat Y_q - b_H\hat q_0]\beta J_2(\beta\lambda\rho)d\beta, $$
 //! $$ \sigma_{zz}(\rho,\theta) = \cos\theta\,\frac{\lambda^2}{2\int X}\int_0^\infty s_{zz}[\hat q_0 - \hat Y_q]\beta J_1(\beta\lambda\rho)d\beta, $$
 //! the interface shear being $\tau_{zx} + i\tau_{zy} = s_0 + s_2e^{2i\theta}$ over $P_x/(\pi a^2)$.
+//! $\hat X_c$ and $\hat Y_q = \omega^{-1}\int_0^1 t h\sin\omega t - \int_0^1 t^2h\cos\omega t$
+//! ($\omega = \beta\lambda$, $\mathrm{qf}(z) = \sin z/z - \cos z$) are exact finite transforms of
+//! the Legendre series of $X$, $th$, $t^2h$ ([`crate::transform::legendre`]).
 //! Checked by equilibrium ($\int\tau_{zx}\,dA = -P_x$) and, for a homogeneous body, against
 //! Cerruti's point-force field integrated over Mindlin's traction.
 //!
