@@ -176,10 +176,34 @@ impl Level {
         (self.peak, self.c3)
     }
 
-    /// the pressure over the mean pressure at $\rho$.
-    pub(crate) fn pressure(&mut self, transform: Option<&CosineTransform>, rho: f64) -> f64 {
-        let integral_g = self.integral_g;
-        pressure_from(&self.shape(transform).1, integral_g, rho)
+    /// the pressure over the mean pressure at one $\rho$, without building the interpolants:
+    /// $G'$ by the Nystrom formula at the Gauss points of the pressure integral of
+    /// [`pressure_from`] (as many as it uses for the interpolant of this level).
+    pub(crate) fn pressure(&self, transform: Option<&CosineTransform>, rho: f64) -> f64 {
+        if !(0.0..1.0).contains(&rho.abs()) {
+            return 0.0;
+        }
+        let (lambda, n) = (self.lambda, self.nodes.len());
+        let rho = rho.abs();
+        let q = (n + 16).max(24) + 17;
+        let (u, w) = gauss_legendre_on(q, 0.0, (1.0 - rho * rho).sqrt());
+        let mut sum = 0.0;
+        for (&u, &wu) in u.iter().zip(&w) {
+            let t = (rho * rho + u * u).sqrt();
+            let mut dsum = 0.0;
+            if let Some(tr) = transform {
+                for j in 0..n {
+                    let (da, db) = tr.derivative_pair(
+                        lambda * (t - self.nodes[j]),
+                        lambda * (t + self.nodes[j]),
+                    );
+                    dsum += self.weights[j] * self.values[j] * (da + db);
+                }
+            }
+            let dg = -2.0 * t - lambda / PI * lambda * dsum;
+            sum += wu * dg / t;
+        }
+        -sum / (2.0 * self.integral_g)
     }
 }
 

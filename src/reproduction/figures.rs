@@ -212,12 +212,15 @@ pub fn figure4(out: &Path) -> Result<Vec<String>> {
     for (k, (label, m)) in figure_pairs().iter().enumerate() {
         let mut pn = Vec::new();
         let mut ps = Vec::new();
-        for &lam in &grid {
+        // the largest a/H first: its kernel transform serves every other one (cache)
+        for &lam in grid.iter().rev() {
             let s = solve_normal(m, lam, &opts)?;
             let ((_, n), (_, t)) = s.peak_interface_stresses();
             pn.push(n);
             ps.push(t);
         }
+        pn.reverse();
+        ps.reverse();
         let (xn, yn) = argmax_on_grid(&grid, &pn);
         let (xs, ys) = argmax_on_grid(&grid, &ps);
         let monotone = pn.windows(2).all(|w| w[1] >= w[0]);
@@ -296,11 +299,15 @@ pub fn figure6(out: &Path) -> Result<Vec<String>> {
     let mut all = Vec::new();
     for (k, (label, m)) in figure_pairs().iter().enumerate() {
         let mut p = [Vec::new(), Vec::new(), Vec::new()];
-        for &lam in &grid {
+        // the largest a/H first: its kernel transforms serve every other one (cache)
+        for &lam in grid.iter().rev() {
             let peaks = solve_tangential(m, lam, &opts)?.peak_interface_stresses();
             for (c, pc) in p.iter_mut().enumerate() {
                 pc.push(peaks[c].1);
             }
+        }
+        for pc in p.iter_mut() {
+            pc.reverse();
         }
         let inc = |v: &Vec<f64>| v.windows(2).all(|w| w[1] >= w[0]);
         let larger = p[0].iter().zip(&p[1]).filter(|(a, b)| a > b).count();

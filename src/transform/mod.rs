@@ -369,14 +369,14 @@ pub mod cache {
     mod tests {
         #[test]
         fn build_ranges_cover_the_request_with_bounded_overshoot() {
-            assert_eq!(super::build_range(0.4), 4.0);
-            assert_eq!(super::build_range(10.0), 12.0);
-            assert_eq!(super::build_range(12.0), 12.0);
-            assert_eq!(super::build_range(40.0), 48.0);
+            assert_eq!(super::build_range(0.4), 0.4375);
+            assert_eq!(super::build_range(10.0), 10.0);
+            assert_eq!(super::build_range(11.0), 12.0);
+            assert_eq!(super::build_range(40.0), 40.0);
             let mut x = 0.01;
             while x < 1e3 {
                 let b = super::build_range(x);
-                assert!(b >= x && b <= 1.5 * x.max(4.0) + 1e-12, "{x} -> {b}");
+                assert!(b >= x && b <= 1.25 * x, "{x} -> {b}");
                 x *= 1.1;
             }
         }
@@ -390,13 +390,16 @@ pub mod cache {
     }
 
     /// the range a transform is built for when $[0, x_{\max}]$ is asked: $x_{\max}$ rounded up
-    /// to a multiple of $q = 2^{\lfloor\log_2\max(4, x_{\max})\rfloor - 1}$ (at least 4), so
-    /// a sweep of growing $a/H$ rebuilds $O(\log)$ times instead of at every row (each rebuild
-    /// grows the range by a quarter at least), while a single solve pays for at most half again
-    /// its range (10 becomes 12, 40 becomes 48).
+    /// to a multiple of $q = 2^{\lfloor\log_2 x_{\max}\rfloor - 2}$, so a sweep of growing
+    /// $a/H$ rebuilds $O(\log)$ times (each rebuild grows the range by an eighth at least)
+    /// instead of at every row, while a single solve pays for at most a quarter more
+    /// (10 stays 10, 11 becomes 12). Sweeps that know their largest $a/H$ solve it first.
     pub fn build_range(x_max: f64) -> f64 {
-        let q = x_max.max(4.0).log2().floor().exp2() / 2.0;
-        ((x_max / q).ceil() * q).max(4.0)
+        if !(x_max > 0.0) {
+            return x_max;
+        }
+        let q = x_max.log2().floor().exp2() / 4.0;
+        (x_max / q).ceil() * q
     }
 
     /// a cached transform covering $[0, x_{\max}]$, built by `build` for
