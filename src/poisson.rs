@@ -53,8 +53,6 @@
 
 use std::f64::consts::PI;
 
-use faer::Mat;
-
 /// accuracy controls of the fast route: the $\theta$ rule and the Chebyshev tables.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PoissonRule {
@@ -138,59 +136,66 @@ impl<const K: usize> TrigTables<K> {
         let h = 0.5 * width;
         let t: Vec<f64> = (0..=d).map(|j| (PI * j as f64 / d as f64).cos()).collect();
         let nb = beta.len();
-        // cos(b h t_j) and sin(b h t_j) at the Lobatto points, the same on every panel; the
-        // points are symmetric, t_{d-j} = -t_j, so one sin_cos serves both
-        let mut ct = Mat::<f64>::zeros(nb, d + 1);
-        let mut st = Mat::<f64>::zeros(nb, d + 1);
+        let mut ct = vec![0.0; nb * (d + 1)];
+        let mut st = vec![0.0; nb * (d + 1)];
         for (m, &b) in beta.iter().enumerate() {
+            // the Lobatto points are symmetric, t_{d-j} = -t_j: one sin_cos serves both
             for j in 0..=d / 2 {
                 let (s, c) = (b * h * t[j]).sin_cos();
-                ct[(m, j)] = c;
-                st[(m, j)] = s;
-                ct[(m, d - j)] = c;
-                st[(m, d - j)] = -s;
+                ct[m * (d + 1) + j] = c;
+                st[m * (d + 1) + j] = s;
+                ct[m * (d + 1) + d - j] = c;
+                st[m * (d + 1) + d - j] = -s;
             }
             if d % 2 == 0 {
-                ct[(m, d / 2)] = 1.0;
-                st[(m, d / 2)] = 0.0;
+                ct[m * (d + 1) + d / 2] = 1.0;
+                st[m * (d + 1) + d / 2] = 0.0;
             }
         }
-        // the panel amplitudes: cos b(c + h t) = cc ct - sc st, sin b(c + h t) = sc ct + cc st,
-        // with e^{i b c_p} for the centres c_p = (2p + 1) h by rotation through e^{2 i b h},
+        // e^{i b c_p} for the panel centres c_p = (2p + 1) h, by rotation through e^{2 i b h},
         // restarted exactly every 8 panels (the drift of 8 complex products is a few ulps)
-        let mut ca = Mat::<f64>::zeros(panels * K, nb);
-        let mut cb = Mat::<f64>::zeros(panels * K, nb);
-        for (m, &b) in beta.iter().enumerate() {
-            let (ss, cs) = (2.0 * b * h).sin_cos();
-            let (mut sc, mut cc) = (0.0, 1.0);
-            for p in 0..panels {
-                if p % 8 == 0 {
-                    (sc, cc) = (b * h * (2 * p + 1) as f64).sin_cos();
-                } else {
-                    (sc, cc) = (sc * cs + cc * ss, cc * cs - sc * ss);
-                }
-                for k in 0..K {
-                    let a = amps[k][m];
-                    let (x, y) = match kinds[k] {
-                        Trig::Cos => (a * cc, -a * sc),
-                        Trig::Sin => (a * sc, a * cc),
-                    };
-                    ca[(p * K + k, m)] = x;
-                    cb[(p * K + k, m)] = y;
-                }
-            }
-        }
-        // the values of every table on every panel at the Lobatto points: two matrix products
-        let vals = &ca * &ct + &cb * &st;
+        let steps: Vec<(f64, f64)> = beta.iter().map(|&b| (2.0 * b * h).sin_cos()).collect();
+        let mut phase: Vec<(f64, f64)> = vec![(0.0, 1.0); nb];
         let table: Vec<f64> = (0..2 * d)
             .map(|m| (PI * m as f64 / d as f64).cos())
             .collect();
         let mut coeffs = Vec::with_capacity(panels * (d + 1));
         let mut values = vec![[0.0; K]; d + 1];
         for p in 0..panels {
-            for (j, v) in values.iter_mut().enumerate() {
-                for (k, vk) in v.iter_mut().enumerate() {
-                    *vk = vals[(p * K + k, j)];
+            let c = h * (2 * p + 1) as f64;
+            for v in values.iter_mut() {
+                *v = [0.0; K];
+            }
+            for (m, &b) in beta.iter().enumerate() {
+                let (sc, cc) = if p % 8 == 0 {
+                    (b * c).sin_cos()
+                } else {
+                    let ((s0, c0), (ss, cs)) = (phase[m], steps[m]);
+                    (s0 * cs + c0 * ss, c0 * cs - s0 * ss)
+                };
+                phase[m] = (sc, cc);
+                // cos b(c + h t) = cc ct - sc st,  sin b(c + h t) = sc ct + cc st
+                let mut ca = [0.0; K];
+                let mut cb = [0.0; K];
+                for k in 0..K {
+                    let a = amps[k][m];
+                    match kinds[k] {
+                        Trig::Cos => {
+                            ca[k] = a * cc;
+                            cb[k] = -a * sc;
+                        }
+                        Trig::Sin => {
+                            ca[k] = a * sc;
+                            cb[k] = a * cc;
+                        }
+                    }
+                }
+                let ctm = &ct[m * (d + 1)..(m + 1) * (d + 1)];
+                let stm = &st[m * (d + 1)..(m + 1) * (d + 1)];
+                for j in 0..=d {
+                    for k in 0..K {
+                        values[j][k] += ca[k] * ctm[j] + cb[k] * stm[j];
+                    }
                 }
             }
             // DCT-I: the Chebyshev coefficients of the interpolant through the Lobatto values
