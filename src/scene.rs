@@ -19,6 +19,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::limits::cattaneo_mindlin;
 use crate::materials::{check_poisson, Materials};
 use crate::normal::{solve_normal, solve_normal_galerkin, Method, NormalOptions, NormalSolution};
 use crate::plot::{write_csv, Chart, Curve, Scale};
@@ -461,54 +462,40 @@ fn contact_radius(
             "non-finite load equation",
         ));
     }
+    // f grows with a: from the Hertz radius, halve (f0 > 0) or double (f0 < 0) towards the
+    // sign change
+    let down = f0 > 0.0;
     let (mut lo, mut hi) = (hertz, hertz);
-    let mut steps = 0;
-    if f0 > 0.0 {
-        loop {
-            let v = f(lo);
-            if !v.is_finite() {
-                return Err(Error::not_converged(
-                    "contact radius",
-                    format!("no solution at a = {lo:e} m"),
-                ));
-            }
-            if v <= 0.0 {
-                break;
-            }
+    for steps in 0.. {
+        let a = if down { lo } else { hi };
+        let v = f(a);
+        if !v.is_finite() {
+            return Err(Error::not_converged(
+                "contact radius",
+                format!(
+                    "no solution at a = {a:e} m (a/H = {:.1}, beyond the solver's reach)",
+                    a / h
+                ),
+            ));
+        }
+        if (down && v <= 0.0) || (!down && v >= 0.0) {
+            break;
+        }
+        if down {
             hi = lo;
             lo *= 0.5;
-            steps += 1;
-            if steps > 60 {
-                return Err(Error::not_converged(
-                    "contact radius",
-                    "no bracket below the Hertz radius",
-                ));
-            }
-        }
-    } else {
-        loop {
-            let v = f(hi);
-            if !v.is_finite() {
-                return Err(Error::not_converged(
-                    "contact radius",
-                    format!(
-                        "no solution at a/H = {:.1} (beyond the solver's reach)",
-                        hi / h
-                    ),
-                ));
-            }
-            if v >= 0.0 {
-                break;
-            }
+        } else {
             lo = hi;
             hi *= 2.0;
-            steps += 1;
-            if steps > 60 {
-                return Err(Error::not_converged(
-                    "contact radius",
-                    "no bracket above the Hertz radius",
-                ));
-            }
+        }
+        if steps >= 60 {
+            return Err(Error::not_converged(
+                "contact radius",
+                format!(
+                    "no bracket {} the Hertz radius",
+                    if down { "below" } else { "above" }
+                ),
+            ));
         }
     }
     // the crate applies eps to both |f| and the bracket width: f is O(1) here, so 1e-13
@@ -562,12 +549,12 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                     if t >= 1.0 {
                         r.gross_sliding = Some(true);
                     } else {
-                        let g = (1.0 - t).cbrt();
+                        let g = cattaneo_mindlin::stick_ratio(t);
                         partial = Some((g, f));
                         r.gross_sliding = Some(false);
                         r.stick_radius = Some(g * a);
                         r.tangential_displacement =
-                            Some(2.0 * 3.0 * f * pz * (2.0 - nu) / (16.0 * mu * a) * (1.0 - g * g));
+                            Some(2.0 * cattaneo_mindlin::displacement(nu, g) * px / (mu * a));
                     }
                 }
             }

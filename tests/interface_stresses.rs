@@ -1,6 +1,8 @@
 //! interface stresses under normal load: for a homogeneous pair the "interface" at z = H is
 //! a plane inside a half-space, where Huber's closed-form Hertz stresses hold.
 
+mod common;
+
 use coated_contact::limits::hertz::huber_stresses;
 use coated_contact::normal::{solve_normal, NormalOptions};
 use coated_contact::Materials;
@@ -36,48 +38,17 @@ fn homogeneous_interface_stresses_are_hubers() {
 
 use coated_contact::poisson::PoissonRule;
 
-/// the pairs of the figures and the a/H values of the comparison.
-fn cases() -> Vec<(Materials, f64)> {
-    let pairs = [
-        Materials::rigid_substrate(0.3).unwrap(),
-        Materials::new(2.0, 0.3, 0.28).unwrap(),
-    ];
-    let mut v = Vec::new();
-    for m in pairs {
-        for lam in [0.2, 0.5, 1.0, 2.0, 5.0, 20.0] {
-            v.push((m, lam));
-        }
-    }
-    v
-}
-
-/// radii: the ends, 1 and pseudo-random points of [0, 1 + 4/lambda].
-fn radii(lam: f64, seed: u64) -> Vec<f64> {
-    let rho_max = 1.0 + 4.0 / lam;
-    let mut s = seed;
-    let mut r = vec![0.0, 1.0, rho_max];
-    for _ in 0..60 {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        r.push(rho_max * (s >> 11) as f64 / (1u64 << 53) as f64);
-    }
-    r
-}
+use common::{radii, stress_cases as cases, worst_components};
 
 /// largest differences (abs, and relative to the larger peak of |sigma_zz|, |sigma_rz|).
 fn worst(
     a: &[coated_contact::normal::InterfaceStress],
     b: &[coated_contact::normal::InterfaceStress],
 ) -> (f64, f64) {
-    let peak = b
-        .iter()
-        .fold(0.0f64, |m, s| m.max(s.normal.abs()).max(s.shear.abs()));
-    let d = a.iter().zip(b).fold(0.0f64, |m, (x, y)| {
-        m.max((x.normal - y.normal).abs())
-            .max((x.shear - y.shear).abs())
-    });
-    (d, d / peak)
+    let parts = |v: &[coated_contact::normal::InterfaceStress]| -> Vec<[f64; 2]> {
+        v.iter().map(|s| [s.normal, s.shear]).collect()
+    };
+    worst_components(&parts(a), &parts(b))
 }
 
 #[test]

@@ -1,18 +1,18 @@
 //! micro-slip: Cattaneo-Mindlin for homogeneous pairs, the no-slip limit c -> a, convergence,
 //! load control and refusals.
 
+use coated_contact::limits::cattaneo_mindlin as cm;
 use coated_contact::slip::{Approximation, LoadState, SlipOptions, SlipProblem};
 use coated_contact::tangential::solve_tangential;
 use coated_contact::transform::BetaRule;
 use coated_contact::Materials;
 
+/// Cattaneo-Mindlin: $(P_x/fP_z,\ \Delta\mu a/P_x,$ centre shear$)$ (`limits::cattaneo_mindlin`).
 fn cattaneo_mindlin(nu: f64, g: f64) -> (f64, f64, f64) {
-    // P_x/(f P_z) = 1 - g^3; Delta mu a / P_x = 3(2 - nu)(1 - g^2)/(16 (1 - g^3));
-    // centre shear: Mindlin's -(3/2)(1 - g)/(1 - g^3) = -(3/2)/(1 + g + g^2)
     (
-        1.0 - g * g * g,
-        3.0 * (2.0 - nu) * (1.0 - g * g) / (16.0 * (1.0 - g * g * g)),
-        -1.5 / (1.0 + g + g * g),
+        cm::load_ratio(g),
+        cm::displacement(nu, g),
+        cm::centre_shear(g),
     )
 }
 

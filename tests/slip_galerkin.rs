@@ -3,6 +3,7 @@
 
 use std::time::{Duration, Instant};
 
+use coated_contact::limits::cattaneo_mindlin as cm;
 use coated_contact::slip::{
     solve_slip_galerkin, Approximation, SlipOptions, SlipProblem, SlipSolution,
 };
@@ -10,11 +11,12 @@ use coated_contact::Materials;
 
 const BOTH: [Approximation; 2] = [Approximation::Stiff, Approximation::Soft];
 
+/// Cattaneo-Mindlin: $(P_x/fP_z,\ \Delta\mu a/P_x,$ centre shear$)$ (`limits::cattaneo_mindlin`).
 fn cattaneo_mindlin(nu: f64, g: f64) -> (f64, f64, f64) {
     (
-        1.0 - g * g * g,
-        3.0 * (2.0 - nu) * (1.0 - g * g) / (16.0 * (1.0 - g * g * g)),
-        -1.5 / (1.0 + g + g * g),
+        cm::load_ratio(g),
+        cm::displacement(nu, g),
+        cm::centre_shear(g),
     )
 }
 

@@ -4,37 +4,13 @@
 //! against a dense search of the slow twin. The closed forms (Cerruti-Mindlin, equilibrium)
 //! are in `tests/tangential.rs`.
 
+mod common;
+
 use coated_contact::poisson::PoissonRule;
 use coated_contact::tangential::{solve_tangential, TangentialInterfaceStress, TangentialOptions};
 use coated_contact::Materials;
 
-fn cases() -> Vec<(Materials, f64)> {
-    let pairs = [
-        Materials::rigid_substrate(0.3).unwrap(),
-        Materials::new(2.0, 0.3, 0.28).unwrap(),
-    ];
-    let mut v = Vec::new();
-    for m in pairs {
-        for lam in [0.2, 0.5, 1.0, 2.0, 5.0, 20.0] {
-            v.push((m, lam));
-        }
-    }
-    v
-}
-
-/// radii: the ends, 1 and pseudo-random points of [0, 1 + 4/lambda].
-fn radii(lam: f64, seed: u64) -> Vec<f64> {
-    let rho_max = 1.0 + 4.0 / lam;
-    let mut s = seed;
-    let mut r = vec![0.0, 1.0, rho_max];
-    for _ in 0..60 {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        r.push(rho_max * (s >> 11) as f64 / (1u64 << 53) as f64);
-    }
-    r
-}
+use common::{radii, stress_cases as cases, worst_components};
 
 fn parts(s: &TangentialInterfaceStress) -> [f64; 3] {
     [s.symmetric, s.asymmetric, s.normal]
@@ -42,14 +18,8 @@ fn parts(s: &TangentialInterfaceStress) -> [f64; 3] {
 
 /// largest differences (abs, and relative to the largest |component| of `b`).
 fn worst(a: &[TangentialInterfaceStress], b: &[TangentialInterfaceStress]) -> (f64, f64) {
-    let peak = b.iter().flat_map(parts).fold(0.0f64, |m, v| m.max(v.abs()));
-    let d = a.iter().zip(b).fold(0.0f64, |m, (x, y)| {
-        parts(x)
-            .iter()
-            .zip(parts(y))
-            .fold(m, |m, (p, q)| m.max((p - q).abs()))
-    });
-    (d, d / peak)
+    let all = |v: &[TangentialInterfaceStress]| -> Vec<[f64; 3]> { v.iter().map(parts).collect() };
+    worst_components(&all(a), &all(b))
 }
 
 #[test]

@@ -22,25 +22,33 @@ pub(crate) fn quadrature_sizes(lambda: f64, m: usize) -> (usize, usize) {
     (even(ns), even(nt))
 }
 
+/// the angles $\theta_k = (2k+1)\pi/(2n)$, $k < n/2$, of the positive half of the `n`-point
+/// Chebyshev (Gauss-Chebyshev and Fejér) nodes $\cos\theta_k$.
+pub(crate) fn half_angles(n: usize) -> Vec<f64> {
+    (0..n / 2)
+        .map(|k| (2 * k + 1) as f64 * PI / (2 * n) as f64)
+        .collect()
+}
+
 /// the positive half of Fejér's first rule with `n` (even) nodes on $[-1, 1]$: angles
 /// $\theta_l = (2l+1)\pi/(2n)$, $l < n/2$ (nodes $\cos\theta_l$), and weights
 /// $\frac2n\big[1 - 2\sum_{j=1}^{n/2}\cos(2j\theta_l)/(4j^2-1)\big]$; each weight stands for
 /// the pair $\pm\cos\theta_l$, so $\sum_l w_l f(\cos\theta_l) = \int_0^1 f$ for even $f$.
 pub(crate) fn fejer_half(n: usize) -> (Vec<f64>, Vec<f64>) {
     let half = n / 2;
-    let mut theta = Vec::with_capacity(half);
-    let mut w = Vec::with_capacity(half);
-    for l in 0..half {
-        let th = (2 * l + 1) as f64 * PI / (2 * n) as f64;
-        let s: f64 = (1..=half)
-            .map(|j| {
-                let jf = j as f64;
-                (2.0 * jf * th).cos() / (4.0 * jf * jf - 1.0)
-            })
-            .sum();
-        theta.push(th);
-        w.push(2.0 / n as f64 * (1.0 - 2.0 * s));
-    }
+    let theta = half_angles(n);
+    let w = theta
+        .iter()
+        .map(|&th| {
+            let s: f64 = (1..=half)
+                .map(|j| {
+                    let jf = j as f64;
+                    (2.0 * jf * th).cos() / (4.0 * jf * jf - 1.0)
+                })
+                .sum();
+            2.0 / n as f64 * (1.0 - 2.0 * s)
+        })
+        .collect();
     (theta, w)
 }
 

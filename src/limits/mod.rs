@@ -1,5 +1,6 @@
 //! closed-form limits that the layered solutions are tested against, and that a scene uses when
 //! the pair is homogeneous.
 
+pub mod cattaneo_mindlin;
 pub mod hertz;
 pub mod thin_layer;

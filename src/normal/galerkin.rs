@@ -51,7 +51,7 @@ use std::f64::consts::PI;
 use faer::Mat;
 
 use crate::error::{Error, Result};
-use crate::fredholm::chebyshev::{fejer_half_nodes, quadrature_sizes};
+use crate::fredholm::chebyshev::{fejer_half, fejer_half_nodes, half_angles, quadrature_sizes};
 use crate::fredholm::nystrom::solve_system;
 use crate::kernels::LayeredBody;
 use crate::materials::{check_non_negative, Materials};
@@ -104,14 +104,10 @@ fn galerkin_matrix(lambda: f64, transform: Option<&CosineTransform>, m: usize) -
     let (ns, nt) = quadrature_sizes(lambda, m);
     // s: positive half of the ns-point Gauss-Chebyshev rule (weight pi/ns per node, doubled
     // for the pair +-s_k: the inner integral is even in s)
-    let theta_s: Vec<f64> = (0..ns / 2)
-        .map(|k| (2 * k + 1) as f64 * PI / (2 * ns) as f64)
-        .collect();
+    let theta_s = half_angles(ns);
     let ws = 2.0 * PI / ns as f64;
-    let (t, wt) = fejer_half_nodes(nt);
-    let theta_t: Vec<f64> = (0..nt / 2)
-        .map(|l| (2 * l + 1) as f64 * PI / (2 * nt) as f64)
-        .collect();
+    let (theta_t, wt) = fejer_half(nt);
+    let t: Vec<f64> = theta_t.iter().map(|th| th.cos()).collect();
     let phi = Mat::<f64>::from_fn(ns / 2, nt / 2, |k, l| {
         let s = theta_s[k].cos();
         tr.value(lambda * (s - t[l])) + tr.value(lambda * (s + t[l]))

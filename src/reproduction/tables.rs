@@ -67,6 +67,17 @@ pub fn normal_table(name: &str, options: &NormalOptions) -> Result<NormalTable> 
     Ok(NormalTable { solutions, entries })
 }
 
+/// prints a table's comparison (computed, paper, difference, verdict per entry) and the
+/// largest error estimate of its solutions (each the returned resolution's change against the
+/// next; relative, $\delta/f$ absolute).
+fn print_comparison(title: &str, entries: &[Entry], estimates: impl Iterator<Item = f64>) {
+    println!("{}", format_entries(title, entries));
+    let worst = estimates.fold(0.0f64, f64::max);
+    println!(
+        "largest error estimate of an entry: {worst:.1e} (the returned resolution against the next)"
+    );
+}
+
 /// `reproduce_table1` / `reproduce_table2`: prints the comparison, writes `<name>.csv` (the
 /// solver on a fine a/H grid) and `<name>.svg` (C1, C2, C3 against a/H with the paper's entries
 /// as markers); exit status 1 on an unexplained mismatch, 2 on a failed solve.
@@ -78,22 +89,15 @@ pub fn run_normal_table(name: &str) -> ExitCode {
         let t = normal_table(name, &options)?;
         let paper = paper();
         let table = paper.table(name).expect("exists");
-        println!(
-            "{}",
-            format_entries(
-                &format!(
-                    "{name}: {} ({})",
-                    table.caption.clone().unwrap_or_default(),
-                    table.provenance
-                ),
-                &t.entries
-            )
+        print_comparison(
+            &format!(
+                "{name}: {} ({})",
+                table.caption.clone().unwrap_or_default(),
+                table.provenance
+            ),
+            &t.entries,
+            t.solutions.iter().map(|s| s.error_estimate),
         );
-        let worst = t
-            .solutions
-            .iter()
-            .fold(0.0f64, |m, s| m.max(s.error_estimate));
-        println!("largest error estimate of a row: {worst:.1e} (relative: the returned resolution against the next)");
         let materials = table_materials(table)?;
         // the fine grid for the figure and the CSV
         let grid: Vec<f64> = (0..=100).map(|k| 0.05 * k as f64).collect();
@@ -222,19 +226,11 @@ pub fn run_tangential_table() -> ExitCode {
         let t = tangential_table(&options)?;
         let paper = paper();
         let table = paper.table("table3").expect("exists");
-        println!(
-            "{}",
-            format_entries(
-                &format!("table3: C_x mu1 a ({})", table.provenance),
-                &t.entries
-            )
+        print_comparison(
+            &format!("table3: C_x mu1 a ({})", table.provenance),
+            &t.entries,
+            t.solutions.iter().flatten().map(|s| s.error_estimate),
         );
-        let worst = t
-            .solutions
-            .iter()
-            .flatten()
-            .fold(0.0f64, |m, s| m.max(s.error_estimate));
-        println!("largest error estimate of an entry: {worst:.1e} (relative: the returned resolution against the next)");
         let cases = table_cases(table)?;
         let grid: Vec<f64> = (0..=100).map(|k| 0.05 * k as f64).collect();
         let mut columns = vec![grid.clone()];
@@ -359,14 +355,13 @@ pub fn run_slip_table(name: &str) -> ExitCode {
         let t = slip_table(name, &options)?;
         let paper = paper();
         let table = paper.table(name).expect("exists");
-        println!(
-            "{}",
-            format_entries(&format!("{name}: {}", table.provenance), &t.entries)
+        print_comparison(
+            &format!("{name}: {}", table.provenance),
+            &t.entries,
+            t.solutions
+                .iter()
+                .flat_map(|(_, a, b)| [a.error_estimate, b.error_estimate]),
         );
-        let worst = t.solutions.iter().fold(0.0f64, |m, (_, a, b)| {
-            m.max(a.error_estimate).max(b.error_estimate)
-        });
-        println!("largest error estimate of an entry: {worst:.1e} (the returned resolution against the next)");
         let materials = table_materials(table)?;
         let problem = SlipProblem::new(&materials, table.a_over_h.unwrap_or(5.0), &options)?;
         let grid: Vec<f64> = (1..=49).map(|k| 0.02 * k as f64).collect();

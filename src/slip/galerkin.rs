@@ -36,10 +36,12 @@ use std::f64::consts::PI;
 
 use faer::Mat;
 
-use super::solve::{output_change, rounding_floor, Approximation, SlipProblem, SlipSolution};
+use super::solve::{
+    level_outputs, output_change, rounding_floor, Approximation, SlipProblem, SlipSolution,
+};
 use crate::error::{Error, Result};
 use crate::fredholm::adaptive::refine;
-use crate::fredholm::chebyshev::{even, fejer_half, volterra_coefficients};
+use crate::fredholm::chebyshev::{even, fejer_half, half_angles, volterra_coefficients};
 use crate::fredholm::nystrom::solve_system;
 use crate::quadrature::gauss_legendre_on;
 use crate::tangential::TangentialKernels;
@@ -69,22 +71,9 @@ impl Default for SlipGalerkinOptions {
     }
 }
 
+/// one resolution: the outputs of [`level_outputs`].
 struct Level {
-    px_over_f_pz: f64,
-    delta_mu1_a_over_px: f64,
-    center: f64,
-    delta_over_f: f64,
-}
-
-impl Level {
-    fn outputs(&self) -> [f64; 4] {
-        [
-            self.px_over_f_pz,
-            self.delta_mu1_a_over_px,
-            self.center,
-            self.delta_over_f,
-        ]
-    }
+    outputs: [f64; 4],
 }
 
 /// $\int_0^1 T_{2j}'(u)/u\,du$ for $j < m$ (Gauss-Legendre, exact: the integrand is an even
@@ -179,9 +168,7 @@ fn solve_level(
     let log_rho = (2.0 / lg).asinh();
     let ns = even(m + 1 + (20.0 / log_rho).ceil() as usize + 16);
     let nt = even(2 * (m + 1) + (40.0 / log_rho).ceil() as usize + 16);
-    let theta_s: Vec<f64> = (0..ns / 2)
-        .map(|k| (2 * k + 1) as f64 * PI / (2 * ns) as f64)
-        .collect();
+    let theta_s = half_angles(ns);
     let s: Vec<f64> = theta_s.iter().map(|t| t.cos()).collect();
     let ws = 2.0 * PI / ns as f64;
     let (theta_t, wt) = fejer_half(nt);
@@ -352,26 +339,9 @@ fn solve_level(
     let i_psi = 2.0 * cheb_int(&b) / gamma + psi_g / gamma;
     let i_phi3 = -gamma * phi_g + 2.0 * int_phi_annulus;
     let tau0 = -(i_x - 2.0 * f * i_phi + eps * i_psi + eps * delta * i_phi3) / (2.0 * PI).sqrt();
-    let out = Level {
-        px_over_f_pz: px / (f * pz),
-        delta_mu1_a_over_px: 1.0 / px,
-        center: tau0 * PI / px,
-        delta_over_f: delta / f,
-    };
-    for x in [
-        out.px_over_f_pz,
-        out.delta_mu1_a_over_px,
-        out.center,
-        out.delta_over_f,
-    ] {
-        if !x.is_finite() {
-            return Err(Error::not_converged(
-                "micro-slip Galerkin solution",
-                "a non-finite output",
-            ));
-        }
-    }
-    Ok(out)
+    Ok(Level {
+        outputs: level_outputs("micro-slip Galerkin solution", px, pz, f, tau0, delta)?,
+    })
 }
 
 /// solves the micro-slip problem at the stick ratio $\gamma = c/a \in (0, 1)$ by the
@@ -416,10 +386,10 @@ pub fn solve_slip_galerkin_with(
         options.tolerance,
         rounding_floor(lam, stick_ratio),
         |m| solve_level(problem, kernels.as_ref(), stick_ratio, approximation, m),
-        |a: &mut Level, b: &mut Level| Ok(output_change(a.outputs(), b.outputs(), approximation)),
+        |a: &mut Level, b: &mut Level| Ok(output_change(a.outputs, b.outputs, approximation)),
     )?;
     Ok(SlipSolution::from_outputs(
-        acc.level.outputs(),
+        acc.level.outputs,
         stick_ratio,
         approximation,
         acc.estimate,

@@ -104,6 +104,25 @@ impl SlipSolution {
     }
 }
 
+/// the outputs `[px_over_f_pz, delta_mu1_a_over_px, center, delta_over_f]` of one level from
+/// its raw quantities ($P_x$, $P_z$, $f$, the centre shear $\tau_0$, $\delta$, all in the units
+/// of the integral equations), refused when one is not finite.
+pub(crate) fn level_outputs(
+    what: &str,
+    px: f64,
+    pz: f64,
+    f: f64,
+    tau0: f64,
+    delta: f64,
+) -> Result<[f64; 4]> {
+    let o = [px / (f * pz), 1.0 / px, tau0 * PI / px, delta / f];
+    if o.iter().all(|v| v.is_finite()) {
+        Ok(o)
+    } else {
+        Err(Error::not_converged(what, "a non-finite output"))
+    }
+}
+
 /// the largest change of the outputs $(P_x/fP_z, \Delta\mu_1a/P_x, $ centre shear,
 /// $\delta/f)$ between two levels, relative except for $\delta/f$ (stiff approximation only),
 /// which vanishes for a homogeneous pair and is judged against the scale 1.
@@ -151,24 +170,11 @@ pub struct SlipProblem {
 }
 
 struct Raw {
-    px_over_f_pz: f64,
-    delta_mu1_a_over_px: f64,
-    center: f64,
-    delta_over_f: f64,
+    /// the outputs of [`level_outputs`].
+    outputs: [f64; 4],
     /// $X_1$ at the stick-circle nodes and $f$ (for the shear profile).
     x1: Vec<f64>,
     f: f64,
-}
-
-impl Raw {
-    fn outputs(&self) -> [f64; 4] {
-        [
-            self.px_over_f_pz,
-            self.delta_mu1_a_over_px,
-            self.center,
-            self.delta_over_f,
-        ]
-    }
 }
 
 impl SlipProblem {
@@ -220,10 +226,10 @@ impl SlipProblem {
             self.options.tolerance,
             rounding_floor(self.a_over_h, stick_ratio),
             |n| self.level(stick_ratio, approximation, n, 2 * n),
-            |a: &mut Raw, b: &mut Raw| Ok(output_change(a.outputs(), b.outputs(), approximation)),
+            |a: &mut Raw, b: &mut Raw| Ok(output_change(a.outputs, b.outputs, approximation)),
         )?;
         Ok(SlipSolution::from_outputs(
-            acc.level.outputs(),
+            acc.level.outputs,
             stick_ratio,
             approximation,
             acc.estimate,
@@ -456,28 +462,11 @@ impl SlipProblem {
         let i_phi3 = -gamma * phi_g + 2.0 * int_phi_annulus;
         let tau0 =
             -(i_x - 2.0 * f * i_phi + eps * i_psi + eps * delta * i_phi3) / (2.0 * PI).sqrt();
-        let out = Raw {
-            px_over_f_pz: px / (f * pz),
-            delta_mu1_a_over_px: 1.0 / px,
-            center: tau0 * PI / px,
-            delta_over_f: delta / f,
+        Ok(Raw {
+            outputs: level_outputs("micro-slip solution", px, pz, f, tau0, delta)?,
             x1: x1.to_vec(),
             f,
-        };
-        for v in [
-            out.px_over_f_pz,
-            out.delta_mu1_a_over_px,
-            out.center,
-            out.delta_over_f,
-        ] {
-            if !v.is_finite() {
-                return Err(Error::not_converged(
-                    "micro-slip solution",
-                    "a non-finite output",
-                ));
-            }
-        }
-        Ok(out)
+        })
     }
 }
 

@@ -53,11 +53,12 @@ use std::f64::consts::PI;
 use faer::Mat;
 
 use super::kernels::TangentialKernels;
-use super::shape::EvenLegendre;
 use super::solve::{rounding_floor, start_resolution, TangentialOptions, TangentialSolution};
 use crate::error::{Error, Result};
 use crate::fredholm::adaptive::refine;
-use crate::fredholm::chebyshev::{fejer_half, quadrature_sizes, volterra_coefficients};
+use crate::fredholm::chebyshev::{
+    fejer_half, half_angles, quadrature_sizes, volterra_coefficients,
+};
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
 use crate::materials::{check_non_negative, Materials};
 
@@ -75,9 +76,7 @@ fn kernel_matrices(lambda: f64, k: &TangentialKernels, nu: f64, m: usize) -> [Ma
     let (ns, nt) = quadrature_sizes(lambda, m);
     // s: positive half of the ns-point Gauss-Chebyshev rule, weight 2 pi / ns per node (the
     // integrand is even in s)
-    let theta_s: Vec<f64> = (0..ns / 2)
-        .map(|k| (2 * k + 1) as f64 * PI / (2 * ns) as f64)
-        .collect();
+    let theta_s = half_angles(ns);
     let ws = 2.0 * PI / ns as f64;
     let (theta_t, wt) = fejer_half(nt);
     let (hs, ht) = (ns / 2, nt / 2);
@@ -210,20 +209,15 @@ pub fn solve_tangential_galerkin(
     let (s, w) = half_range_rule(acc.n);
     let x: Vec<f64> = s.iter().map(|&t| even_cheb_eval(&l.a, t)).collect();
     let y: Vec<f64> = s.iter().map(|&t| even_cheb_eval(&l.b, t)).collect();
-    let h: Vec<f64> = s.iter().zip(&y).map(|(t, y)| y / (t * t)).collect();
-    Ok(TangentialSolution {
-        x_shape: EvenLegendre::through(&s, &w, &x),
-        y_shape: EvenLegendre::through(&s, &w, &y),
-        h_shape: EvenLegendre::through(&s, &w, &h),
-        materials: *materials,
+    Ok(TangentialSolution::from_nodes(
+        *materials,
         a_over_h,
-        compliance: l.compliance,
-        error_estimate: acc.estimate,
-        nodes: acc.n,
-        sigma: s,
+        (l.compliance, acc.estimate, acc.n),
+        s,
+        &w,
         x,
         y,
-    })
+    ))
 }
 
 #[cfg(test)]

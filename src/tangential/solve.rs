@@ -199,18 +199,43 @@ pub fn solve_tangential(
     )?;
     let l = acc.level;
     let w = half_range_rule(acc.n).1;
-    let h: Vec<f64> = l.sigma.iter().zip(&l.y).map(|(s, y)| y / (s * s)).collect();
-    Ok(TangentialSolution {
-        x_shape: EvenLegendre::through(&l.sigma, &w, &l.x),
-        y_shape: EvenLegendre::through(&l.sigma, &w, &l.y),
-        h_shape: EvenLegendre::through(&l.sigma, &w, &h),
-        materials: *materials,
+    Ok(TangentialSolution::from_nodes(
+        *materials,
         a_over_h,
-        compliance: l.compliance,
-        error_estimate: acc.estimate,
-        nodes: acc.n,
-        sigma: l.sigma,
-        x: l.x,
-        y: l.y,
-    })
+        (l.compliance, acc.estimate, acc.n),
+        l.sigma,
+        &w,
+        l.x,
+        l.y,
+    ))
+}
+
+impl TangentialSolution {
+    /// a solution from $X$, $Y$ at the half-range nodes `sigma` (Gauss weights `w`), with
+    /// `(compliance, error_estimate, nodes)`; the even Legendre shapes of $X$, $Y$ and
+    /// $h = Y/\sigma^2$ go through the node values.
+    pub(crate) fn from_nodes(
+        materials: Materials,
+        a_over_h: f64,
+        (compliance, error_estimate, nodes): (f64, f64, usize),
+        sigma: Vec<f64>,
+        w: &[f64],
+        x: Vec<f64>,
+        y: Vec<f64>,
+    ) -> Self {
+        let h: Vec<f64> = sigma.iter().zip(&y).map(|(s, y)| y / (s * s)).collect();
+        TangentialSolution {
+            x_shape: EvenLegendre::through(&sigma, w, &x),
+            y_shape: EvenLegendre::through(&sigma, w, &y),
+            h_shape: EvenLegendre::through(&sigma, w, &h),
+            materials,
+            a_over_h,
+            compliance,
+            error_estimate,
+            nodes,
+            sigma,
+            x,
+            y,
+        }
+    }
 }
