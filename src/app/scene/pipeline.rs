@@ -263,6 +263,18 @@ fn check_thin_enough(scene: &Scene, scales: &ContactScales) -> Result<()> {
         .into_iter()
         .flatten()
         .fold(f64::INFINITY, f64::min);
+    let a_over_r = smallest / scales.radius;
+    if a_over_r > super::schema::LARGE_CONTACT && !scene.allow_large_contact {
+        return Err(Error::invalid(
+            "load.normal",
+            scene.normal_load,
+            &format!(
+                "a load whose contact stays small against the effective radius: even the stiffer \
+                 of the two Hertz bounds gives a/R = {a_over_r:.3e}, beyond the theory's {}",
+                super::schema::LARGE_CONTACT
+            ),
+        ));
+    }
     let lam = smallest / h;
     if lam.is_finite() && lam > A_OVER_H_MAX {
         let field = match scene.schema {

@@ -323,6 +323,9 @@ fn file_error(text: &str, e: toml::de::Error) -> Error {
                 coated spheres) or [body1], [body2] (any pair), then [load] normal, optional \
                 tangential, friction, approximation, tangential_amplitude, and optional [output], [solver]";
     match field {
+        Some(f) if msg.contains("duplicate key") => {
+            Error::invalid(&f, format!("given twice{place}"), "each key once in its table")
+        }
         Some(f) if !msg.contains("missing field") && !msg.contains("unknown field") => {
             Error::invalid(&f, value, &format!("{msg}{place}"))
         }
