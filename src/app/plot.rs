@@ -531,28 +531,57 @@ fn heat_colour(t: f64) -> RGBColor {
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
+/// the axis names and CSV headers of a heat map.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct HeatMapUnits<'a> {
+    /// the horizontal axis' label.
+    pub x_label: &'a str,
+    /// the vertical (depth) axis' label.
+    pub z_label: &'a str,
+    /// the CSV headers of $x$, $z$ and the value.
+    pub columns: [&'a str; 3],
+}
+
 /// a heat map of a [`crate::fields::Map`]: depth downward, one cell per grid point, a colour
 /// bar with the value range, the interface $z = H$ as a dashed white line; written as SVG
 /// (800x560) and, next to it, the grid as CSV (`x_over_a,z_over_a,<quantity>`). Creates
 /// parent directories.
 pub fn write_heat_map(map: &crate::fields::Map, title: &str, svg: &Path, csv: &Path) -> Result<()> {
+    let units = HeatMapUnits {
+        x_label: "x/a",
+        z_label: "z/a",
+        columns: ["x_over_a", "z_over_a", map.quantity.name()],
+    };
+    write_heat_map_in(map, title, &units, svg, csv)
+}
+
+/// [`write_heat_map`] with the axes and columns named by `units` (a map already scaled to
+/// physical units).
+pub fn write_heat_map_in(
+    map: &crate::fields::Map,
+    title: &str,
+    units: &HeatMapUnits<'_>,
+    svg: &Path,
+    csv: &Path,
+) -> Result<()> {
     let rows: Vec<Vec<f64>> = map
         .depths
         .iter()
         .zip(&map.values)
         .flat_map(|(z, row)| map.xs.iter().zip(row).map(move |(x, v)| vec![*x, *z, *v]))
         .collect();
-    write_csv(csv, &["x_over_a", "z_over_a", map.quantity.name()], &rows)?;
+    write_csv(csv, &units.columns, &rows)?;
     create_parent(svg)?;
     let root = SVGBackend::new(svg, CHART_SIZE).into_drawing_area();
     root.fill(&WHITE).map_err(|e| io_error(svg, e))?;
-    draw_heat_map(map, title, &root).map_err(|e| io_error(svg, e))?;
+    draw_heat_map(map, title, units, &root).map_err(|e| io_error(svg, e))?;
     root.present().map_err(|e| io_error(svg, e))
 }
 
 fn draw_heat_map<DB: DrawingBackend>(
     map: &crate::fields::Map,
     title: &str,
+    units: &HeatMapUnits<'_>,
     root: &DrawingArea<DB, Shift>,
 ) -> DrawResult<DB> {
     let (lo, hi) = map
@@ -585,8 +614,8 @@ fn draw_heat_map<DB: DrawingBackend>(
     chart
         .configure_mesh()
         .disable_mesh()
-        .x_desc("x/a")
-        .y_desc("z/a")
+        .x_desc(units.x_label)
+        .y_desc(units.z_label)
         .x_label_formatter(&x_fmt)
         .y_label_formatter(&y_fmt)
         .axis_desc_style(("sans-serif", 16))

@@ -19,12 +19,14 @@ mod figures;
 pub mod indent;
 mod pipeline;
 pub mod schema;
+pub mod subsurface;
 mod text;
 
 use std::path::Path;
 
 pub use pipeline::{solve_scene, Baseline, Plan, SceneResult, Step};
 pub use schema::{parse_scene, Scene, Schema};
+pub use subsurface::{BodyStresses, BodyYield, SubsurfaceRequest, SubsurfaceResult};
 pub use text::{report, si};
 
 use crate::error::{Error, Result};

@@ -103,6 +103,7 @@ impl Scene {
                 plan.push(step("interface stresses", "none: no body is coated"));
             }
         }
+        plan.extend(super::subsurface::plan(self));
         Ok(plan)
     }
 }
@@ -152,6 +153,9 @@ pub struct SceneResult {
     pub files: Vec<String>,
     /// where the scene strains the theory's assumptions, and the approximations made.
     pub warnings: Vec<String>,
+    /// the stresses inside the bodies, when asked for ([`super::subsurface`]).
+    #[serde(flatten)]
+    pub subsurface: Option<super::subsurface::SubsurfaceResult>,
 }
 
 /// Hertz and Mindlin for the uncoated pair (SI units).
@@ -336,6 +340,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
         plan,
         files: vec![],
         warnings: vec![],
+        subsurface: None,
     };
     // the plan names the solver that ran
     r.plan[0].method = if pair.is_homogeneous() {
@@ -467,6 +472,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
             stem,
         )?;
     }
+    super::subsurface::solve(scene, &solver, &pair, &scales, &mut r, out_dir, stem)?;
     r.warnings.extend(approximation_hint(scene));
     finish(r, est, &scales)
 }

@@ -23,6 +23,7 @@ struct FileCoating {
     youngs_modulus: Option<f64>,
     shear_modulus: Option<f64>,
     poisson_ratio: f64,
+    yield_strength: Option<f64>,
 }
 
 /// `[substrate]` of the identical-spheres schema.
@@ -33,6 +34,7 @@ struct FileSubstrate {
     youngs_modulus: Option<f64>,
     shear_modulus: Option<f64>,
     poisson_ratio: Option<f64>,
+    yield_strength: Option<f64>,
 }
 
 /// `[body1]`, `[body2]` of the pair schema: a shape and the body's (substrate's) material.
@@ -46,6 +48,7 @@ struct FileBody {
     shear_modulus: Option<f64>,
     poisson_ratio: Option<f64>,
     coating: Option<FileCoating>,
+    yield_strength: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -62,6 +65,7 @@ struct FileLoad {
 struct FileOutput {
     interface_stresses: Option<bool>,
     surface_stresses: Option<bool>,
+    subsurface: Option<bool>,
 }
 
 #[derive(Debug, Deserialize, Default)]
@@ -120,6 +124,8 @@ pub struct Scene {
     /// accept a contact beyond [`LARGE_CONTACT`] of the effective radius (`[solver]
     /// allow_large_contact = true`; a warning still says what it costs).
     pub allow_large_contact: bool,
+    /// the stresses inside the bodies: yield strengths and `[output] subsurface`.
+    pub subsurface: super::subsurface::SubsurfaceRequest,
 }
 
 /// the largest contact radius over the effective radius a scene is solved for without
@@ -303,6 +309,7 @@ fn file_error(text: &str, e: toml::de::Error) -> Error {
 /// parses and validates a scene; every refusal names the key, the value and what is allowed.
 pub fn parse_scene(text: &str) -> Result<Scene> {
     let f: FileScene = toml::from_str(text).map_err(|e| file_error(text, e))?;
+    let yield_strength = yields(&f)?;
     let identical = f.bodies.is_some() || f.coating.is_some() || f.substrate.is_some();
     let paired = f.body1.is_some() || f.body2.is_some();
     let (pair, schema) = match (identical, paired) {
@@ -407,7 +414,43 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
         method: solver.method.unwrap_or(Method::Nystrom),
         tolerance,
         allow_large_contact: solver.allow_large_contact.unwrap_or(false),
+        subsurface: super::subsurface::SubsurfaceRequest {
+            maps: out.subsurface.unwrap_or(false),
+            yield_strength,
+        },
     })
+}
+
+/// the checked yield strengths of body 1 and body 2 (the identical spheres: the same).
+fn yields(f: &FileScene) -> Result<[super::subsurface::BodyYield; 2]> {
+    use super::subsurface::{checked_yield as y, BodyYield};
+    let rigid = |r: Option<bool>| r.unwrap_or(false);
+    let coating = |section: &str, c: &Option<FileCoating>| {
+        y(&format!("{section}.coating"), c.as_ref().and_then(|c| c.yield_strength), false)
+    };
+    if f.body1.is_none() && f.body2.is_none() {
+        let s = f.substrate.as_ref();
+        let body = BodyYield {
+            coating: y("coating", f.coating.as_ref().and_then(|c| c.yield_strength), false)?,
+            substrate: y(
+                "substrate",
+                s.and_then(|s| s.yield_strength),
+                s.is_some_and(|s| rigid(s.rigid)),
+            )?,
+        };
+        return Ok([body; 2]);
+    }
+    let mut out = [BodyYield::default(); 2];
+    for (i, b) in [&f.body1, &f.body2].into_iter().enumerate() {
+        if let Some(b) = b {
+            let name = format!("body{}", i + 1);
+            out[i] = BodyYield {
+                coating: coating(&name, &b.coating)?,
+                substrate: y(&name, b.yield_strength, rigid(b.rigid))?,
+            };
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]

@@ -174,6 +174,7 @@ pub fn report(scene: &Scene, r: &SceneResult) -> String {
             ""
         }
     ));
+    s.push_str(&super::subsurface::report(r));
     for w in &r.warnings {
         s.push_str(&format!("warning: {w}\n"));
     }
