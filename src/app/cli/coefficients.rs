@@ -3,6 +3,7 @@
 use clap::ValueEnum;
 use serde::Serialize;
 
+use super::fretting::{FrettingArgs, FrettingJson};
 use super::parse;
 use crate::error::{Error, Result};
 use crate::materials::CoatedHalfSpace;
@@ -53,7 +54,7 @@ impl From<MethodArg> for Method {
 #[derive(Debug, clap::Args)]
 pub struct CoefficientsArgs {
     /// Gamma = mu1/mu0, layer over substrate shear modulus (0: rigid substrate).
-    #[arg(long = "mu-ratio", allow_hyphen_values = true, value_parser = parse::non_negative)]
+    #[arg(long = "mu-ratio", allow_hyphen_values = true, value_parser = parse::mu_ratio)]
     pub mu_ratio: f64,
     /// Poisson ratio of the layer, in (-1, 0.5).
     #[arg(long, allow_hyphen_values = true, value_parser = parse::poisson)]
@@ -87,6 +88,9 @@ pub struct CoefficientsArgs {
     /// the stresses inside (`--subsurface`, `--sliding-friction`).
     #[command(flatten)]
     pub subsurface: super::subsurface::SubsurfaceArgs,
+    /// fretting cycles (--cycle-amplitude).
+    #[command(flatten)]
+    pub fretting: FrettingArgs,
 }
 
 /// the `normal` member of the JSON answer.
@@ -133,6 +137,9 @@ pub struct CoefficientsJson {
     /// the stresses inside, when `--subsurface` is given.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub subsurface: Option<super::subsurface::SubsurfaceJson>,
+    /// the fretting cycle, when `--cycle-amplitude` is given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fretting: Option<FrettingJson>,
 }
 
 /// the `slip` member of the JSON answer.
@@ -254,6 +261,13 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
         None => None,
     };
     let subsurface = super::subsurface::subsurface(args, &materials, &solver)?;
+    let fretting = super::fretting::fretting(
+        &args.fretting,
+        &materials,
+        a_over_h,
+        args.approx.into(),
+        tolerance,
+    )?;
     if args.json {
         let j = CoefficientsJson {
             mu_ratio,
@@ -286,6 +300,7 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 error_estimate: r.error_estimate,
             }),
             subsurface,
+            fretting,
         };
         Ok(serde_json::to_string_pretty(&j).unwrap_or_default())
     } else {
@@ -314,6 +329,9 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
         }
         if let Some(sub) = &subsurface {
             text.push_str(&sub.table());
+        }
+        if let Some(f) = &fretting {
+            text.push_str(&super::fretting::table(f));
         }
         Ok(text)
     }

@@ -7,6 +7,7 @@
 //! scene is solved.
 
 mod coefficients;
+mod fretting;
 pub mod parse;
 mod scene;
 mod subsurface;
@@ -14,6 +15,7 @@ mod subsurface;
 use clap::{Parser, Subcommand};
 
 pub use coefficients::{coefficient_table, coefficients, CoefficientsArgs};
+pub use fretting::{FrettingArgs, FrettingJson};
 pub use scene::{default_run, fit, indent, solve, FitArgs, IndentArgs, SolveArgs};
 pub use subsurface::{SubsurfaceArgs, SubsurfaceJson};
 

@@ -93,6 +93,7 @@ impl Scene {
                 plan.push(step("micro-slip (stick radius from the load)", &m));
             }
         }
+        plan.extend(super::fretting::plan(self, closed, kernel, uncoupled));
         if self.surface_stresses {
             plan.push(step("surface stresses", kernel));
         }
@@ -135,6 +136,16 @@ pub struct SceneResult {
     /// true when $P_x \ge fP_z$: the contact slides as a whole and no stick radius exists.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub gross_sliding: Option<bool>,
+    /// energy dissipated per cycle of the tangential load between $\pm$`tangential_amplitude`
+    /// (J), with `tangential_amplitude`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub energy_per_cycle: Option<f64>,
+    /// relative displacement $2\Delta^*$ at the peaks of the cycle (m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub displacement_amplitude: Option<f64>,
+    /// $dP_x/d(2\Delta)$ at each reversal of the cycle (N/m): the no-slip stiffness.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reversal_stiffness: Option<f64>,
     /// $|\beta|$, Dundurs' measure of the normal-tangential coupling at this contact size
     /// ([`crate::kernels::Coupling`]), which the tangential solution of a dissimilar pair
     /// neglects (0 for identical bodies); with a tangential load only.
@@ -172,8 +183,9 @@ pub struct Baseline {
     pub tangential_compliance: Option<f64>,
 }
 
-/// the uncoated pair's Hertz and Mindlin values.
-fn uncoated(scene: &Scene) -> Option<Baseline> {
+/// the pair without its coatings (each coated body replaced by its substrate); `None` when no
+/// body is coated or when that leaves two rigid bodies.
+pub(super) fn uncoated_pair(scene: &Scene) -> Option<crate::materials::Pair> {
     use crate::materials::{Body, BodyMaterial, Pair, Substrate};
     if !scene.is_coated() {
         return None;
@@ -189,7 +201,12 @@ fn uncoated(scene: &Scene) -> Option<Baseline> {
             m => m,
         },
     };
-    let pair = Pair::new(strip(&scene.pair.body1), strip(&scene.pair.body2)).ok()?;
+    Pair::new(strip(&scene.pair.body1), strip(&scene.pair.body2)).ok()
+}
+
+/// the uncoated pair's Hertz and Mindlin values.
+fn uncoated(scene: &Scene) -> Option<Baseline> {
+    let pair = uncoated_pair(scene)?;
     let (_, sc) = PairCompliance::of(&pair).ok()?;
     let a = (3.0 * sc.normal_compliance * scene.normal_load * sc.radius / 8.0).cbrt();
     Some(Baseline {
@@ -250,6 +267,18 @@ fn check_thin_enough(scene: &Scene, scales: &ContactScales) -> Result<()> {
         .into_iter()
         .flatten()
         .fold(f64::INFINITY, f64::min);
+    let a_over_r = smallest / scales.radius;
+    if a_over_r > super::schema::LARGE_CONTACT && !scene.allow_large_contact {
+        return Err(Error::invalid(
+            "load.normal",
+            scene.normal_load,
+            &format!(
+                "a load whose contact stays small against the effective radius: even the stiffer \
+                 of the two Hertz bounds gives a/R = {a_over_r:.3e}, beyond the theory's {}",
+                super::schema::LARGE_CONTACT
+            ),
+        ));
+    }
     let lam = smallest / h;
     if lam.is_finite() && lam > A_OVER_H_MAX {
         let field = match scene.schema {
@@ -279,6 +308,42 @@ fn check_thin_enough(scene: &Scene, scales: &ContactScales) -> Result<()> {
     Ok(())
 }
 
+/// a refusal of $a/H$ met during load control, said in the scene's terms: the load (when the
+/// contact would also be too large for the theory) or the coating thickness.
+fn beyond_reach(e: Error, scene: &Scene, scales: &ContactScales) -> Error {
+    let lam = match &e {
+        Error::InvalidInput { field, value, .. } if field == "a_over_h" => value.parse::<f64>().ok(),
+        _ => None,
+    };
+    match (lam, scales.thickness) {
+        (Some(lam), Some(h)) => {
+            let a_over_r = lam * h / scales.radius;
+            if a_over_r > super::schema::LARGE_CONTACT {
+                Error::invalid(
+                    "load.normal",
+                    scene.normal_load,
+                    &format!(
+                        "a load whose contact stays small against the effective radius: on the way \
+                         to it the contact passed a/R = {a_over_r:.2} (a/H = {lam:.3e}), beyond the \
+                         theory's {}",
+                        super::schema::LARGE_CONTACT
+                    ),
+                )
+            } else {
+                Error::invalid(
+                    "coating thickness",
+                    h,
+                    &format!(
+                        "a coating thick enough that the contact is at most {A_OVER_H_MAX:e} \
+                         thicknesses wide (load control reached a/H = {lam:.3e})"
+                    ),
+                )
+            }
+        }
+        _ => e,
+    }
+}
+
 /// "rigid-substrate kernel" or "layered kernel", for the plan.
 fn kernel_name(pair: &PairCompliance) -> &'static str {
     if pair.terms().iter().all(|t| t.layer.materials().is_rigid_substrate()) {
@@ -304,8 +369,11 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
     let solver = Solver::new(Accuracy::with_tolerance(scene.tolerance));
     let pz = scene.normal_load;
     check_thin_enough(scene, &scales)?;
+    let progress = crate::app::progress::Progress::start("normal contact: the contact radius from the load");
     let control = Controlled::new(&solver, scene.method, &pair, &scales);
-    let normal = control.at_load(pz, None)?;
+    let normal = control
+        .at_load(pz, None)
+        .map_err(|e| beyond_reach(e, scene, &scales))?;
     let a = normal.contact_radius;
     // the theory's geometry, checked before anything else is solved
     let a_over_r = a / scales.radius;
@@ -334,6 +402,9 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
         stick_radius: None,
         tangential_displacement: None,
         gross_sliding: None,
+        energy_per_cycle: None,
+        displacement_amplitude: None,
+        reversal_stiffness: None,
         dundurs_beta: None,
         uncoated: uncoated(scene),
         error_estimate: 0.0,
@@ -370,6 +441,9 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
             None
         }
     };
+    if scene.tangential_load.is_some() {
+        progress.stage("tangential loading: compliance and stick radius");
+    }
     let mut tangential: Option<TangentialSolution> = None;
     // the slip problem, stick ratio and friction coefficient of a partial-slip state
     let mut slip: Option<(SlipProblem, f64, f64)> = None;
@@ -461,8 +535,11 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
             }
         }
     }
+    let cycles = super::fretting::run(scene, &solver, &pair, &scales, a, out_dir, stem, &mut r)?;
+    est = est.max(cycles);
     if let Some(fig) = &figure_normal {
-        r.files = stress_files(
+        progress.stage("stress figures");
+        r.files.extend(stress_files(
             scene,
             fig,
             a,
@@ -470,7 +547,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
             slip.as_ref(),
             out_dir,
             stem,
-        )?;
+        )?);
     }
     super::subsurface::solve(scene, &solver, &pair, &scales, &mut r, out_dir, stem)?;
     r.warnings.extend(approximation_hint(scene));
