@@ -544,8 +544,8 @@ pub struct HeatMapUnits<'a> {
 
 /// a heat map of a [`crate::fields::Map`]: depth downward, one cell per grid point, a colour
 /// bar with the value range, the interface $z = H$ as a dashed white line; written as SVG
-/// (800x560) and, next to it, the grid as CSV (`x_over_a,z_over_a,<quantity>`). Creates
-/// parent directories.
+/// (800x560) and, next to it, the grid as CSV (`x_over_a,z_over_a,<quantity>`), both
+/// atomically ([`write_atomic`]). Creates parent directories.
 pub fn write_heat_map(map: &crate::fields::Map, title: &str, svg: &Path, csv: &Path) -> Result<()> {
     let units = HeatMapUnits {
         x_label: "x/a",
@@ -571,11 +571,14 @@ pub fn write_heat_map_in(
         .flat_map(|(z, row)| map.xs.iter().zip(row).map(move |(x, v)| vec![*x, *z, *v]))
         .collect();
     write_csv(csv, &units.columns, &rows)?;
-    create_parent(svg)?;
-    let root = SVGBackend::new(svg, CHART_SIZE).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| io_error(svg, e))?;
-    draw_heat_map(map, title, units, &root).map_err(|e| io_error(svg, e))?;
-    root.present().map_err(|e| io_error(svg, e))
+    let mut text = String::new();
+    {
+        let root = SVGBackend::with_string(&mut text, CHART_SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| io_error(svg, e))?;
+        draw_heat_map(map, title, units, &root).map_err(|e| io_error(svg, e))?;
+        root.present().map_err(|e| io_error(svg, e))?;
+    }
+    write_atomic(svg, text.as_bytes())
 }
 
 fn draw_heat_map<DB: DrawingBackend>(

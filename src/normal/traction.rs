@@ -12,7 +12,9 @@ impl NormalSolution {
     /// Gauss rule, $m$ = (terms of its Chebyshev series on $[0, 1]$) + 16. $G$ is even and
     /// analytic, so this series converges geometrically (the projection of the even extension
     /// of the Chebyshev series on $[0, 1]$, whose odd derivatives at 0 are not exactly zero,
-    /// has a tail of $10^{-10}$ at $a/H = 5$). Carries the solution's `error_estimate`; at
+    /// has a tail of $10^{-10}$ at $a/H = 5$). The edge value $G(1)$ the solve's tolerance
+    /// leaves is removed through $P_2$ (no load) and added to the solution's `error_estimate`,
+    /// which the traction carries; at
     /// $a/H = 0$ it is Hertz's pressure.
     pub fn traction(&self) -> SurfaceTraction {
         let m = self.g.coeffs().len() + 16;
@@ -20,15 +22,20 @@ impl NormalSolution {
         let values: Vec<f64> = s.iter().map(|&x| self.g.eval(x)).collect();
         let scale = 1.0 / (2.0 * self.integral_g);
         let g = EvenLegendre::through(&s, &w, &values);
+        let mut cos: Vec<f64> = g.coeffs().iter().map(|c| c * scale).collect();
+        // the edge value G(1), zero in exact arithmetic, is left by the solve's tolerance
+        // (1e-13 of the peak at tolerance 1e-8): removed through P_2 (P_2(1) = 1, no load),
+        // so that the pressure vanishes at the edge and its fields stay bounded there
+        let edge: f64 = cos.iter().sum();
+        if cos.len() > 2 {
+            cos[2] -= edge;
+        }
+        let peak = cos.iter().map(|c| c.abs()).sum::<f64>().max(f64::MIN_POSITIVE);
         SurfaceTraction {
             parts: vec![TractionPart::Pressure(Spectrum {
-                pieces: vec![Piece::centred(
-                    1.0,
-                    g.coeffs().iter().map(|c| c * scale).collect(),
-                    vec![],
-                )],
+                pieces: vec![Piece::centred(1.0, cos, vec![])],
             })],
-            error_estimate: self.error_estimate,
+            error_estimate: self.error_estimate + edge.abs() / peak,
         }
     }
 }

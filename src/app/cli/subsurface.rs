@@ -94,12 +94,18 @@ pub struct SubsurfaceJson {
     pub friction: Option<f64>,
 }
 
+/// a position over $a$; $|y| < 10^{-8}$ (the search's noise off the plane of symmetry) is 0.
+fn at(e: &Extremum) -> [f64; 3] {
+    let y = if e.y.abs() < 1e-8 { 0.0 } else { e.y };
+    [e.x + 0.0, y, e.depth]
+}
+
 fn layer(vm: &Extremum, t: &Extremum) -> LayerJson {
     LayerJson {
         max_von_mises: vm.value,
-        max_von_mises_at: [vm.x, vm.y, vm.depth],
+        max_von_mises_at: at(vm),
         max_tension: t.value,
-        max_tension_at: [t.x, t.y, t.depth],
+        max_tension_at: at(t),
     }
 }
 

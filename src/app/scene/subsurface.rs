@@ -399,8 +399,10 @@ fn load_case(
     Ok((normal.plus(&shear.scaled(ratio)), name, None))
 }
 
+/// a position in m; $|y| < 10^{-8}a$ (the search's noise off the plane of symmetry) is 0.
 fn at(e: &Extremum, a: f64) -> [f64; 3] {
-    [e.x * a, e.y * a, e.depth * a]
+    let y = if e.y.abs() < 1e-8 { 0.0 } else { e.y };
+    [e.x * a + 0.0, y * a, e.depth * a]
 }
 
 /// a body's indicators in SI units.
@@ -765,32 +767,41 @@ fn write_maps(
     Ok(files)
 }
 
-/// the report's lines for the stresses inside.
-pub(super) fn report(r: &SceneResult) -> String {
+/// the report's lines for the stresses inside: SI values, and in the scaling units (over
+/// the mean pressure $p_m = P_z/(\pi a^2)$, positions over $a$).
+pub(super) fn report(scene: &Scene, r: &SceneResult) -> String {
     use super::text::si;
     let Some(s) = &r.subsurface else {
         return String::new();
     };
+    let a = r.contact_radius;
+    let pm = scene.normal_load / (PI * a * a);
     let mut out = format!(
-        "\nstresses inside ({}; error estimate {}):\n",
+        "\nstresses inside ({}; error estimate {}; p_m = {} the mean pressure, a = {}):\n",
         s.subsurface_load_case,
-        si(s.subsurface_error_estimate, "Pa")
+        si(s.subsurface_error_estimate, "Pa"),
+        si(pm, "Pa"),
+        si(a, "m"),
     );
     let pos = |p: &[f64]| {
-        p.iter()
-            .map(|v| si(*v, "m"))
+        let si_part = p.iter().map(|v| si(*v, "m")).collect::<Vec<_>>().join(", ");
+        let a_part = p
+            .iter()
+            .map(|v| format!("{:.4}", v / a + 0.0))
             .collect::<Vec<_>>()
-            .join(", ")
+            .join(", ");
+        format!("({si_part}) = ({a_part}) a")
     };
     for b in &s.subsurface_bodies {
         let t = &b.stresses;
         let mut line = |what: &str, v: Option<f64>, p: Option<&[f64]>| {
             if let Some(v) = v {
                 out.push_str(&format!(
-                    "  {:<6} {what:<26} {:>12}{}\n",
+                    "  {:<6} {what:<26} {:>12} = {:>8.5} p_m{}\n",
                     b.body,
                     si(v, "Pa"),
-                    p.map_or(String::new(), |p| format!("   at ({})", pos(p)))
+                    v / pm,
+                    p.map_or(String::new(), |p| format!("   at {}", pos(p)))
                 ));
             }
         };

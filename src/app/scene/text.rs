@@ -175,7 +175,7 @@ pub fn report(scene: &Scene, r: &SceneResult) -> String {
             ""
         }
     ));
-    s.push_str(&super::subsurface::report(r));
+    s.push_str(&super::subsurface::report(scene, r));
     for w in &r.warnings {
         s.push_str(&format!("warning: {w}\n"));
     }
