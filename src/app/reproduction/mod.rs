@@ -20,11 +20,13 @@ use crate::Solver;
 mod accuracy;
 mod figures;
 mod fretting;
+mod subsurface;
 mod tables;
 
 pub use accuracy::*;
 pub use figures::*;
 pub use fretting::*;
+pub use subsurface::*;
 pub use tables::*;
 
 /// the command line of every `reproduce_*` binary.
@@ -253,7 +255,7 @@ pub fn run_all() -> ExitCode {
         jobs.push((name, Box::new(move |o| slip_table_figure(name, o))));
     }
     type Figure = fn(&Path) -> Result<Vec<String>>;
-    let figures: [(&str, Figure); 9] = [
+    let figures: [(&str, Figure); 10] = [
         ("fig2", figure2),
         ("fig3", figure3),
         ("fig4", figure4),
@@ -262,6 +264,7 @@ pub fn run_all() -> ExitCode {
         ("fig7", figure7),
         ("fig8", figure8),
         ("fretting", fretting_figures),
+        ("subsurface", subsurface_figures),
         ("accuracy_vs_time", accuracy_replot),
     ];
     for (name, job) in figures {
@@ -274,6 +277,8 @@ pub fn run_all() -> ExitCode {
             "re-plotted from the measured figures/accuracy_vs_time.csv; reproduce_accuracy re-measures"
         } else if name == "fretting" {
             "loops and energy per cycle, issue 14; homogeneous pair checked against Mindlin-Deresiewicz"
+        } else if name == "subsurface" {
+            "stresses inside, issue 12; homogeneous maxima checked against Huber"
         } else if name.starts_with("table") {
             "the fine-grid sweep behind the table"
         } else {
