@@ -151,6 +151,20 @@ fn hostile_query_values() {
         ("method unknown", vec!["--method", "fem"], Refused("--method")),
         ("unknown flag", vec!["--colour", "red"], Refused("--colour")),
         ("missing value", vec!["--a-over-h"], Refused("--a-over-h")),
+        ("subsurface", vec!["--subsurface"], Solved),
+        ("subsurface a/H 0", vec!["--a-over-h", "0", "--subsurface"], Solved),
+        ("subsurface a/H 1e3", vec!["--a-over-h", "1e3", "--subsurface"], Refused("--a-over-h")),
+        ("subsurface a/H 1e-300", vec!["--a-over-h", "1e-300", "--subsurface"], Refused("--a-over-h")),
+        ("subsurface a/H 0.01", vec!["--a-over-h", "0.01", "--subsurface"], Refused("--a-over-h")),
+        ("subsurface a/H 0.05", vec!["--a-over-h", "0.05", "--subsurface"], Solved),
+        ("subsurface sliding", vec!["--subsurface", "--sliding-friction", "0.5"], Solved),
+        ("subsurface sliding 0", vec!["--subsurface", "--sliding-friction", "0"], Solved),
+        ("subsurface micro-slip", vec!["--subsurface", "--stick-ratio", "0.5", "--sliding-friction", "0.3"], Solved),
+        ("subsurface sliding NaN", vec!["--subsurface", "--sliding-friction", "NaN"], Refused("--sliding-friction")),
+        ("subsurface sliding -1", vec!["--subsurface", "--sliding-friction", "-1"], Refused("--sliding-friction")),
+        ("subsurface sliding inf", vec!["--subsurface", "--sliding-friction", "inf"], Refused("--sliding-friction")),
+        ("sliding without subsurface", vec!["--sliding-friction", "0.3"], Refused("--sliding-friction")),
+        ("subsurface no slip", vec!["--subsurface", "--tangential"], Refused("--tangential")),
     ];
     for (name, extra, expect) in cases {
         check(name, coefficients(&extra), expect);
@@ -224,6 +238,14 @@ fn hostile_scenes() {
         ("tolerance outside", SCENE.to_string() + "[solver]\ntolerance = 1e-20\n", Refused("solver.tolerance")),
         ("method unknown", SCENE.to_string() + "[solver]\nmethod = \"fem\"\n", Refused("solver.method")),
         ("tolerance 1e-10", SCENE.to_string() + "[solver]\ntolerance = 1e-10\n", Solved),
+        ("subsurface maps", SCENE.to_string() + "[output]\nsubsurface = true\n", Solved),
+        ("subsurface text", SCENE.to_string() + "[output]\nsubsurface = \"yes\"\n", Refused("subsurface")),
+        ("yield NaN", r("poisson_ratio = 0.25", "poisson_ratio = 0.25\nyield_strength = nan"), Refused("coating.yield_strength")),
+        ("yield -0", r("poisson_ratio = 0.25", "poisson_ratio = 0.25\nyield_strength = -0.0"), Refused("coating.yield_strength")),
+        ("yield text", r("poisson_ratio = 0.3", "poisson_ratio = 0.3\nyield_strength = \"hard\""), Refused("substrate.yield_strength")),
+        ("yield tiny", r("poisson_ratio = 0.3", "poisson_ratio = 0.3\nyield_strength = 1e-300"), Solved),
+        ("yield huge", r("poisson_ratio = 0.3", "poisson_ratio = 0.3\nyield_strength = 1e300"), Solved),
+        ("yield thick coating", r("poisson_ratio = 0.3", "poisson_ratio = 0.3\nyield_strength = 1e9").replace("thickness = 20e-6", "thickness = 5e-3"), Solved),
     ];
     for (name, text, expect) in cases {
         let p = scene_file(&name.replace([' ', '/'], "_"), &text);

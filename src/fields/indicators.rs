@@ -463,13 +463,20 @@ fn has_shear(t: &SurfaceTraction) -> bool {
 /// tables grow like $(a/H)^2$ (one indicator search: about 0.1 s at $a/H = 5$, 3 s at 50).
 pub const INDICATORS_UP_TO: f64 = 50.0;
 
+/// the smallest $a/H > 0$ whose indicators are searched: below it the substrate lies beyond
+/// $20a$ and its search grid, starting at $z = H$, grows like $a/H$ in cost (1.6 s at 0.05,
+/// 8 s at 0.01, 73 s at 0.001; a/H = 1e-300 overflowed the grid). $a/H = 0$ is the
+/// homogeneous body.
+pub const INDICATORS_FROM: f64 = 0.05;
+
 /// how many times the search box is doubled when a maximum lies on its outer boundary.
 const EXTENSIONS: usize = 2;
 
 /// the indicators of `traction` on the body `materials` at $\lambda$ = `a_over_h` (module
 /// docs). A maximum found on the outer boundary of the box (at $r/a$ = `radius`, or at the
 /// bottom of the substrate's box) is not a maximum of the body: the box is then doubled in
-/// radius and depth and searched again, at most twice. Refused: what [`StressField::new`]
+/// radius and depth and searched again, at most twice. Refused: $0 < a/H <$
+/// [`INDICATORS_FROM`], what [`StressField::new`]
 /// refuses, a non-positive `radius` or step, and a traction that does not vanish at the
 /// contact edge (the no-slip shear: its surface stresses are unbounded there, so the
 /// coating's maxima do not exist; use a micro-slip or sliding traction).
@@ -479,6 +486,17 @@ pub fn indicators(
     traction: &SurfaceTraction,
     options: &IndicatorOptions,
 ) -> Result<Indicators> {
+    if !(a_over_h == 0.0 || (INDICATORS_FROM..=f64::MAX).contains(&a_over_h)) {
+        return Err(Error::invalid(
+            "a_over_h",
+            a_over_h,
+            &format!(
+                "0 (a homogeneous body) or at least {INDICATORS_FROM}: a thinner contact puts \
+                 the substrate beyond {}a, where its search costs like a/H",
+                1.0 / INDICATORS_FROM
+            ),
+        ));
+    }
     for (name, v) in [
         ("radius", options.radius),
         ("step", options.step),

@@ -32,7 +32,7 @@ pub mod traction;
 pub use copson::CopsonRule;
 pub use indicators::{
     first_yield, indicators, von_mises_maxima, Extremum, FirstYield, IndicatorOptions, Indicators,
-    Layer, INDICATORS_UP_TO,
+    Layer, INDICATORS_FROM, INDICATORS_UP_TO,
 };
 pub use invariants::{principal, tresca, von_mises, Quantity};
 pub use map::{map, maps, Map};

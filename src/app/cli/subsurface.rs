@@ -26,7 +26,9 @@ use serde::Serialize;
 use super::coefficients::CoefficientsArgs;
 use super::parse;
 use crate::error::{Error, Result};
-use crate::fields::{indicators, Extremum, IndicatorOptions, Indicators, INDICATORS_UP_TO};
+use crate::fields::{
+    indicators, Extremum, IndicatorOptions, Indicators, INDICATORS_FROM, INDICATORS_UP_TO,
+};
 use crate::materials::CoatedHalfSpace;
 use crate::slip::SlipProblem;
 use crate::{Accuracy, Solver};
@@ -129,6 +131,17 @@ pub(super) fn check(args: &CoefficientsArgs) -> Result<()> {
             &format!(
                 "at most {INDICATORS_UP_TO} with --subsurface: the field inside needs the dense \
                  normal solution and a wavenumber rule that grows like (a/H)^2"
+            ),
+        ));
+    }
+    if args.a_over_h > 0.0 && args.a_over_h < INDICATORS_FROM {
+        return Err(Error::invalid(
+            "--a-over-h",
+            args.a_over_h,
+            &format!(
+                "0 (a homogeneous body) or at least {INDICATORS_FROM} with --subsurface: a \
+                 thinner contact puts the substrate beyond {}a, where its search costs like a/H",
+                1.0 / INDICATORS_FROM
             ),
         ));
     }

@@ -42,7 +42,7 @@
 //! $x = \ln a$, $\ln u(x)$ has a slope near 1 ($p_m \propto a$ at a fixed $a/H$): a secant
 //! search from the scene's contact radius brackets $u = 1$, Brent's method (crate `roots`)
 //! meets it to $10^{-10}$ in $x$; the load is $P_z = \pi a^3/(C_2 s_N R)$. The search stays
-//! within $a/H \le$ [`INDICATORS_UP_TO`] and $a/R \le$ [`LARGE_CONTACT`] (any $a/R < 1$ with
+//! within [`INDICATORS_FROM`] $\le a/H \le$ [`INDICATORS_UP_TO`] and $a/R \le$ [`LARGE_CONTACT`] (any $a/R < 1$ with
 //! `allow_large_contact`); no yield there is a warning, not an error.
 
 use std::f64::consts::PI;
@@ -56,7 +56,7 @@ use super::Scene;
 use crate::error::{Error, Result};
 use crate::fields::{
     indicators, maps, Extremum, IndicatorOptions, Indicators, Quantity, StressField,
-    SurfaceTraction, INDICATORS_UP_TO,
+    SurfaceTraction, INDICATORS_FROM, INDICATORS_UP_TO,
 };
 use crate::kernels::{ContactScales, PairCompliance};
 use crate::materials::{Body, BodyMaterial, CoatedHalfSpace, Substrate};
@@ -452,11 +452,12 @@ fn margin(b: &FieldBody, s: &BodyStresses) -> Option<(f64, &'static str)> {
     best
 }
 
-/// the largest utilisation under the normal load alone at contact radius `a`: `(u, body
-/// index, layer, load)`.
+/// the logarithm of the largest utilisation under the normal load alone at contact radius
+/// `a` ($\ln\sigma_{vM} - \ln Y$: no overflow for any strength): `(ln u, body index, layer,
+/// load)`.
 fn utilisation(ctx: &Context<'_>, a: f64) -> Result<(f64, usize, &'static str, f64)> {
     let (traction, pm) = normal_traction(ctx, a)?;
-    let mut best = (0.0, 0, "coating");
+    let mut best = (f64::NEG_INFINITY, 0, "coating");
     for (i, b) in ctx.bodies.iter().enumerate() {
         if b.yields.coating.is_none() && b.yields.substrate.is_none() {
             continue;
@@ -468,9 +469,15 @@ fn utilisation(ctx: &Context<'_>, a: f64) -> Result<(f64, usize, &'static str, f
             &IndicatorOptions::default(),
         )?;
         let s = stresses(b, &ind, a, pm);
-        if let Some((m, layer)) = margin(b, &s) {
-            if 1.0 / m > best.0 {
-                best = (1.0 / m, i, layer);
+        for (y, vm, layer) in [
+            (b.yields.coating, s.max_von_mises_coating, "coating"),
+            (b.yields.substrate, s.max_von_mises_substrate, "substrate"),
+        ] {
+            if let (Some(y), Some(vm)) = (y, vm) {
+                let lu = vm.ln() - y.ln();
+                if lu > best.0 {
+                    best = (lu, i, layer);
+                }
             }
         }
     }
@@ -489,19 +496,25 @@ fn first_yield(
         .iter()
         .filter_map(|b| b.thickness)
         .fold(f64::INFINITY, f64::min);
+    let h_max = ctx
+        .bodies
+        .iter()
+        .filter_map(|b| b.thickness)
+        .fold(0.0f64, f64::max);
     let large = if ctx.scene.allow_large_contact { 0.999 } else { LARGE_CONTACT };
     let a_max = (INDICATORS_UP_TO * h_min).min(large * r);
-    let a_min = (1e-3 * h_min).min(1e-3 * a0);
+    // every coating at a/H >= INDICATORS_FROM (homogeneous bodies only: 1e-3 of the radius)
+    let a_min = if h_max > 0.0 { INDICATORS_FROM * h_max } else { 1e-3 * a0 };
     let (x_lo, x_hi) = (a_min.ln(), a_max.ln());
     let g = |x: f64| -> Result<f64> {
-        let (u, ..) = utilisation(ctx, x.exp())?;
-        if !(u.is_finite() && u > 0.0) {
+        let (lu, ..) = utilisation(ctx, x.exp())?;
+        if !lu.is_finite() {
             return Err(Error::not_converged(
                 "first yield",
-                format!("a utilisation {u} at a = {:.4e} m", x.exp()),
+                format!("a log-utilisation {lu} at a = {:.4e} m", x.exp()),
             ));
         }
-        Ok(u.ln())
+        Ok(lu)
     };
     let limit = |hi: bool| {
         if hi {
@@ -601,6 +614,24 @@ pub(super) fn solve(
         .iter()
         .map(|b| b.a_over_h(a))
         .fold(0.0f64, f64::max);
+    let least = ctx
+        .bodies
+        .iter()
+        .map(|b| b.a_over_h(a))
+        .filter(|l| *l > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    if least < INDICATORS_FROM {
+        let why = format!(
+            "left out: a/H = {least:.3e} is below the {INDICATORS_FROM} from which the field \
+             inside is computed (the substrate lies beyond {}a, its search costs like a/H)",
+            1.0 / INDICATORS_FROM
+        );
+        r.warnings.push(format!("stresses inside the bodies {why}"));
+        for e in [EFFECT_MAXIMA, EFFECT_YIELD, EFFECT_MAPS] {
+            set_method(r, e, format!("none: {why}"));
+        }
+        return Ok(());
+    }
     if worst > INDICATORS_UP_TO {
         let why = format!(
             "left out: a/H = {worst:.1} is beyond the {INDICATORS_UP_TO} up to which the field \
