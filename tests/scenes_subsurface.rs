@@ -296,4 +296,9 @@ fn bad_yield_strengths_are_refused_by_name() {
     .unwrap_err()
     .to_string();
     assert!(e.contains("substrate.yield_strength") && e.contains("rigid"), "{e}");
+    // a coating of no thickness has no strength of its own
+    let e = parse_scene(&COATED.replace("thickness = 20e-6", "thickness = 0.0"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("coating.yield_strength") && e.contains("thickness 0"), "{e}");
 }

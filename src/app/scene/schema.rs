@@ -464,13 +464,23 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
 fn yields(f: &FileScene) -> Result<[super::subsurface::BodyYield; 2]> {
     use super::subsurface::{checked_yield as y, BodyYield};
     let rigid = |r: Option<bool>| r.unwrap_or(false);
-    let coating = |section: &str, c: &Option<FileCoating>| {
-        y(&format!("{section}.coating"), c.as_ref().and_then(|c| c.yield_strength), false)
+    // a coating of no thickness is no layer: its strength would be silently unused
+    let layer = |field: &str, c: Option<&FileCoating>| -> Result<Option<f64>> {
+        match c {
+            Some(c) if c.thickness == 0.0 && c.yield_strength.is_some() => Err(Error::invalid(
+                &format!("{field}.yield_strength"),
+                c.yield_strength.unwrap_or_default(),
+                "no yield strength for a coating of thickness 0 (give the body's own \
+                 yield_strength)",
+            )),
+            _ => y(field, c.and_then(|c| c.yield_strength), false),
+        }
     };
+    let coating = |section: &str, c: &Option<FileCoating>| layer(&format!("{section}.coating"), c.as_ref());
     if f.body1.is_none() && f.body2.is_none() {
         let s = f.substrate.as_ref();
         let body = BodyYield {
-            coating: y("coating", f.coating.as_ref().and_then(|c| c.yield_strength), false)?,
+            coating: layer("coating", f.coating.as_ref())?,
             substrate: y(
                 "substrate",
                 s.and_then(|s| s.yield_strength),
