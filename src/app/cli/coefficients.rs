@@ -85,6 +85,9 @@ pub struct CoefficientsArgs {
     /// print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// the stresses inside (`--subsurface`, `--sliding-friction`).
+    #[command(flatten)]
+    pub subsurface: super::subsurface::SubsurfaceArgs,
     /// fretting cycles (--cycle-amplitude).
     #[command(flatten)]
     pub fretting: FrettingArgs,
@@ -131,6 +134,9 @@ pub struct CoefficientsJson {
     /// the micro-slip result, when `--stick-ratio` is given.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub slip: Option<SlipJson>,
+    /// the stresses inside, when `--subsurface` is given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub subsurface: Option<super::subsurface::SubsurfaceJson>,
     /// the fretting cycle, when `--cycle-amplitude` is given.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fretting: Option<FrettingJson>,
@@ -192,6 +198,7 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
         })?)
     };
     let materials = CoatedHalfSpace::new(mu_ratio, nu1, nu0.unwrap_or(0.0))?;
+    super::subsurface::check(args)?;
     let method = Method::from(args.method);
     let solver = Solver::new(Accuracy::with_tolerance(tolerance));
     // Nystrom takes the route the size calls for (dense, or the fast thin-coating solver)
@@ -253,6 +260,7 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
         }
         None => None,
     };
+    let subsurface = super::subsurface::subsurface(args, &materials, &solver)?;
     let fretting = super::fretting::fretting(
         &args.fretting,
         &materials,
@@ -291,6 +299,7 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 delta_over_f: r.delta_over_f,
                 error_estimate: r.error_estimate,
             }),
+            subsurface,
             fretting,
         };
         Ok(serde_json::to_string_pretty(&j).unwrap_or_default())
@@ -317,6 +326,9 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 r.delta_over_f,
                 r.error_estimate
             ));
+        }
+        if let Some(sub) = &subsurface {
+            text.push_str(&sub.table());
         }
         if let Some(f) = &fretting {
             text.push_str(&super::fretting::table(f));

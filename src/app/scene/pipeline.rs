@@ -104,6 +104,7 @@ impl Scene {
                 plan.push(step("interface stresses", "none: no body is coated"));
             }
         }
+        plan.extend(super::subsurface::plan(self));
         Ok(plan)
     }
 }
@@ -163,6 +164,9 @@ pub struct SceneResult {
     pub files: Vec<String>,
     /// where the scene strains the theory's assumptions, and the approximations made.
     pub warnings: Vec<String>,
+    /// the stresses inside the bodies, when asked for ([`super::subsurface`]).
+    #[serde(flatten)]
+    pub subsurface: Option<super::subsurface::SubsurfaceResult>,
 }
 
 /// Hertz and Mindlin for the uncoated pair (SI units).
@@ -270,7 +274,8 @@ fn check_thin_enough(scene: &Scene, scales: &ContactScales) -> Result<()> {
             scene.normal_load,
             &format!(
                 "a load whose contact stays small against the effective radius: even the stiffer \
-                 of the two Hertz bounds gives a/R = {a_over_r:.3e}, beyond the theory's {}",
+                 of the two Hertz bounds gives a/R = {a_over_r:.3e}, beyond the theory's {} \
+                 ([solver] allow_large_contact = true solves it with a warning)",
                 super::schema::LARGE_CONTACT
             ),
         ));
@@ -407,6 +412,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
         plan,
         files: vec![],
         warnings: vec![],
+        subsurface: None,
     };
     // the plan names the solver that ran
     r.plan[0].method = if pair.is_homogeneous() {
@@ -544,6 +550,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
             stem,
         )?);
     }
+    super::subsurface::solve(scene, &solver, &pair, &scales, &mut r, out_dir, stem)?;
     r.warnings.extend(approximation_hint(scene));
     finish(r, est, &scales)
 }

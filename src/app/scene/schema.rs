@@ -23,6 +23,7 @@ struct FileCoating {
     youngs_modulus: Option<f64>,
     shear_modulus: Option<f64>,
     poisson_ratio: f64,
+    yield_strength: Option<f64>,
 }
 
 /// `[substrate]` of the identical-spheres schema.
@@ -33,6 +34,7 @@ struct FileSubstrate {
     youngs_modulus: Option<f64>,
     shear_modulus: Option<f64>,
     poisson_ratio: Option<f64>,
+    yield_strength: Option<f64>,
 }
 
 /// `[body1]`, `[body2]` of the pair schema: a shape and the body's (substrate's) material.
@@ -46,6 +48,7 @@ struct FileBody {
     shear_modulus: Option<f64>,
     poisson_ratio: Option<f64>,
     coating: Option<FileCoating>,
+    yield_strength: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -63,6 +66,7 @@ struct FileLoad {
 struct FileOutput {
     interface_stresses: Option<bool>,
     surface_stresses: Option<bool>,
+    subsurface: Option<bool>,
     fretting_loop: Option<bool>,
 }
 
@@ -122,6 +126,8 @@ pub struct Scene {
     /// accept a contact beyond [`LARGE_CONTACT`] of the effective radius (`[solver]
     /// allow_large_contact = true`; a warning still says what it costs).
     pub allow_large_contact: bool,
+    /// the stresses inside the bodies: yield strengths and `[output] subsurface`.
+    pub subsurface: super::subsurface::SubsurfaceRequest,
     /// the amplitude $Q^*$ (N) of tangential load cycles between $\pm Q^*$ (fretting).
     pub tangential_amplitude: Option<f64>,
     /// draw the fretting loop.
@@ -336,6 +342,7 @@ fn file_error(text: &str, e: toml::de::Error) -> Error {
 /// parses and validates a scene; every refusal names the key, the value and what is allowed.
 pub fn parse_scene(text: &str) -> Result<Scene> {
     let f: FileScene = toml::from_str(text).map_err(|e| file_error(text, e))?;
+    let yield_strength = yields(&f)?;
     let identical = f.bodies.is_some() || f.coating.is_some() || f.substrate.is_some();
     let paired = f.body1.is_some() || f.body2.is_some();
     let (pair, schema) = match (identical, paired) {
@@ -444,9 +451,55 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
         method: solver.method.unwrap_or(Method::Nystrom),
         tolerance,
         allow_large_contact: solver.allow_large_contact.unwrap_or(false),
+        subsurface: super::subsurface::SubsurfaceRequest {
+            maps: out.subsurface.unwrap_or(false),
+            yield_strength,
+        },
         tangential_amplitude,
         fretting_loop,
     })
+}
+
+/// the checked yield strengths of body 1 and body 2 (the identical spheres: the same).
+fn yields(f: &FileScene) -> Result<[super::subsurface::BodyYield; 2]> {
+    use super::subsurface::{checked_yield as y, BodyYield};
+    let rigid = |r: Option<bool>| r.unwrap_or(false);
+    // a coating of no thickness is no layer: its strength would be silently unused
+    let layer = |field: &str, c: Option<&FileCoating>| -> Result<Option<f64>> {
+        match c {
+            Some(c) if c.thickness == 0.0 && c.yield_strength.is_some() => Err(Error::invalid(
+                &format!("{field}.yield_strength"),
+                c.yield_strength.unwrap_or_default(),
+                "no yield strength for a coating of thickness 0 (give the body's own \
+                 yield_strength)",
+            )),
+            _ => y(field, c.and_then(|c| c.yield_strength), false),
+        }
+    };
+    let coating = |section: &str, c: &Option<FileCoating>| layer(&format!("{section}.coating"), c.as_ref());
+    if f.body1.is_none() && f.body2.is_none() {
+        let s = f.substrate.as_ref();
+        let body = BodyYield {
+            coating: layer("coating", f.coating.as_ref())?,
+            substrate: y(
+                "substrate",
+                s.and_then(|s| s.yield_strength),
+                s.is_some_and(|s| rigid(s.rigid)),
+            )?,
+        };
+        return Ok([body; 2]);
+    }
+    let mut out = [BodyYield::default(); 2];
+    for (i, b) in [&f.body1, &f.body2].into_iter().enumerate() {
+        if let Some(b) = b {
+            let name = format!("body{}", i + 1);
+            out[i] = BodyYield {
+                coating: coating(&name, &b.coating)?,
+                substrate: y(&name, b.yield_strength, rigid(b.rigid))?,
+            };
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]
