@@ -1,23 +1,21 @@
-//! the uniform panel grid of the fast solvers on $[-1, 1]$, and the even/odd extension of
-//! half-range vectors.
+//! the uniform panel grid of the fast solvers on $[-1, 1]$.
 //!
-//! $P$ (even) panels of width $h = 2/P$, $m$ Gauss-Legendre nodes each:
-//! $\sigma_{I,a} = -1 + (I + \tfrac12)h + o_a$. The grid is symmetric about $\sigma = 0$ (a
-//! panel boundary), so the even solutions are carried by the $P/2$ positive panels; a
-//! full-range vector holds `channels` values per panel (one group of $m$ per unknown
-//! function), and mirroring maps panel $I$ to $P - 1 - I$ and node $a$ to $m - 1 - a$ within
-//! each group.
+//! $P$ (even) panels of width $h$ ($2/P$ on $[-1, 1]$), $m$ Gauss-Legendre nodes each:
+//! $\sigma_{I,a} = (I - P/2 + \tfrac12)h + o_a$. The grid is symmetric about $\sigma = 0$ (a
+//! panel boundary), so the even solutions are carried by the $P/2$ positive panels, and
+//! mirroring maps panel $I$ to $P - 1 - I$ and node $a$ to $m - 1 - a$ (the FFT products of
+//! [`super::toeplitz`] extend half-range vectors by that symmetry).
 
 use crate::quadrature::gauss_legendre;
 
 /// the panel grid.
 #[derive(Debug, Clone)]
 pub struct Grid {
-    /// panels on $[-1, 1]$ (even).
+    /// panels (even), symmetric about $\sigma = 0$.
     pub panels: usize,
     /// nodes per panel.
     pub m: usize,
-    /// panel width $2/P$.
+    /// panel width ($2/P$ on $[-1, 1]$).
     pub h: f64,
     /// node offsets from the panel centre.
     pub offsets: Vec<f64>,
@@ -25,18 +23,32 @@ pub struct Grid {
     pub weights: Vec<f64>,
 }
 
+/// the `m`-point Gauss rule on a panel of width `h` about its centre, exactly mirror
+/// symmetric ($o_{m-1-a} = -o_a$, $w_{m-1-a} = w_a$: the FFT products store half the symbol
+/// on that symmetry).
+pub fn panel_rule(m: usize, h: f64) -> (Vec<f64>, Vec<f64>) {
+    let (x, w) = gauss_legendre(m);
+    let offsets = (0..m).map(|a| 0.25 * h * (x[a] - x[m - 1 - a])).collect();
+    let weights = (0..m).map(|a| 0.25 * h * (w[a] + w[m - 1 - a])).collect();
+    (offsets, weights)
+}
+
 impl Grid {
     /// `half_panels` panels on $[0, 1]$ with `m` nodes each.
     pub fn new(half_panels: usize, m: usize) -> Self {
+        Self::with_width(half_panels, m, 1.0 / half_panels.max(1) as f64)
+    }
+
+    /// `half_panels` panels of width `h` on $[0, h\cdot$`half_panels`$]$ with `m` nodes each.
+    pub fn with_width(half_panels: usize, m: usize, h: f64) -> Self {
         let panels = 2 * half_panels.max(1);
-        let h = 2.0 / panels as f64;
-        let (x, w) = gauss_legendre(m);
+        let (offsets, weights) = panel_rule(m, h);
         Grid {
             panels,
             m,
             h,
-            offsets: x.iter().map(|t| 0.5 * h * t).collect(),
-            weights: w.iter().map(|v| 0.5 * h * v).collect(),
+            offsets,
+            weights,
         }
     }
 
@@ -47,9 +59,9 @@ impl Grid {
 
     /// nodes on $(0, 1)$, panel-major.
     pub fn half_nodes(&self) -> Vec<f64> {
-        (self.half_panels()..self.panels)
-            .flat_map(|i| {
-                let c = -1.0 + (i as f64 + 0.5) * self.h;
+        (0..self.half_panels())
+            .flat_map(|k| {
+                let c = (k as f64 + 0.5) * self.h;
                 self.offsets.iter().map(move |o| c + o)
             })
             .collect()
@@ -65,27 +77,6 @@ impl Grid {
     /// the left end of positive panel `k`.
     pub fn half_panel_start(&self, k: usize) -> f64 {
         k as f64 * self.h
-    }
-
-    /// the full-range vector (`channels` per panel) of a half-range one, extended with
-    /// `parity` ($+1$ even, $-1$ odd).
-    pub fn extend(&self, half: &[f64], channels: usize, parity: f64) -> Vec<f64> {
-        let (p, m, hp) = (self.panels, self.m, self.half_panels());
-        let mut full = vec![0.0; p * channels];
-        for k in 0..hp {
-            for c in 0..channels {
-                let v = half[k * channels + c];
-                full[(hp + k) * channels + c] = v;
-                let mirror = (c / m) * m + (m - 1 - c % m);
-                full[(hp - 1 - k) * channels + mirror] = parity * v;
-            }
-        }
-        full
-    }
-
-    /// the positive half of a full-range vector.
-    pub fn restrict(&self, full: &[f64], channels: usize) -> Vec<f64> {
-        full[self.half_panels() * channels..].to_vec()
     }
 
     /// the value at $\sigma$ in positive panel `k` of the polynomial through the panel's node

@@ -24,11 +24,13 @@ pub mod grid;
 pub mod krylov;
 pub mod normal;
 pub mod route;
+pub mod slip;
 pub mod tangential;
 pub mod toeplitz;
 
 pub use normal::{solve_normal_fast, FastNormal};
 pub use route::{plan, Plan, Problem, Route};
+pub use slip::{solve_slip_fast, FastSlip, FastSlipProblem};
 pub use tangential::{solve_tangential_fast, FastTangential, TangentialTransforms};
 
 use crate::error::{Error, Result};

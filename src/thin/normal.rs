@@ -138,15 +138,9 @@ pub(crate) fn solve_level(
         |x| t.value(lambda * x),
     );
     let pre = op.circulant()?;
-    // the operator on even (parity +1) or odd (-1) half-range vectors
-    let apply_with = |y: &[f64], parity: f64| -> Vec<f64> {
-        let full = grid.extend(y, m, parity);
-        let mut out = vec![0.0; full.len()];
-        op.apply_add(&full, &mut out);
-        grid.restrict(&out, m)
-    };
-    let precondition_with =
-        |r: &[f64], parity: f64| grid.restrict(&pre.apply(&grid.extend(r, m, parity)), m);
+    // the operator and the preconditioner on even (parity +1) or odd (-1) half-range vectors
+    let apply_with = |y: &[f64], parity: f64| op.apply_half(y, parity);
+    let precondition_with = |r: &[f64], parity: f64| pre.apply_half(r, parity);
     let n = sigma.len();
     let scaled_sqrt_w: Vec<f64> = (0..n).map(|i| sw[i % m]).collect();
     // the residual an FFT product can certify is about eps log(L) kappa, kappa ~ lambda on a
@@ -201,12 +195,9 @@ pub(crate) fn solve_level(
         smooth,
         |x| t.value(lambda * x),
     );
-    let full = grid.extend(&dg_nodes, m, -1.0);
-    let mut out = vec![0.0; p * 2 * m];
-    dop.apply_add(&full, &mut out);
     let fine_nodes = fine.half_nodes();
-    let dg: Vec<f64> = fine
-        .restrict(&out, 2 * m)
+    let dg: Vec<f64> = dop
+        .apply_half(&dg_nodes, -1.0)
         .iter()
         .zip(&fine_nodes)
         .map(|(v, s)| v - 2.0 * s)
