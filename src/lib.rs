@@ -18,6 +18,7 @@
 //! | normal contact: $C_1, C_2, C_3$, pressure, interface stresses | [`normal`] | [`limits`] (Hertz, thin layer), Huber's stresses |
 //! | thin coatings, $a/H$ to $10^4$: panels, FFT block-Toeplitz, Krylov | [`thin`] | the dense solvers on the overlap, thin-layer limits |
 //! | closed-form limits | [`limits`] | |
+//! | fretting: load histories, hysteresis loops, energy per cycle | [`fretting`] | [`limits::mindlin_deresiewicz`], [`fretting::surface`] |
 //! | paper's printed values, table diffs | [`reference`], [`report`] | |
 //!
 //! normalisations follow the paper: $R$ is the effective radius of the pair (half the sphere
@@ -30,6 +31,7 @@ pub mod error;
 pub mod extremum;
 pub mod fields;
 pub mod fredholm;
+pub mod fretting;
 pub mod kernels;
 pub mod limits;
 pub mod materials;
