@@ -106,7 +106,7 @@ fn partially_slipping_load_case_has_finite_indicators() {
     let normal_only = indicators(
         &m,
         lam,
-        &p.normal().traction(),
+        &p.normal().unwrap().traction(),
         &IndicatorOptions::default(),
     )
     .unwrap();

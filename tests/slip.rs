@@ -185,7 +185,7 @@ fn soft_shear_profile_is_continuous_and_meets_the_friction_bound() {
     let rho: Vec<f64> = (0..40).map(|k| 0.025 * k as f64).collect();
     for (r, v) in rho.iter().zip(p.soft_shear_profile(0.4, &rho).unwrap()) {
         assert!(
-            v.abs() <= p.normal().pressure(*r) + 1e-9,
+            v.abs() <= p.normal().unwrap().pressure(*r) + 1e-9,
             "rho {r}: |{v}| exceeds the bound"
         );
     }

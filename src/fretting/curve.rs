@@ -248,7 +248,7 @@ impl LoadingCurve {
                 "a finite number > 0 (C_x mu1 a)",
             ));
         }
-        let lam = problem.normal().a_over_h;
+        let lam = problem.a_over_h();
         let tol = problem.accuracy().tolerance;
         let node_tol = |gamma: f64| (1e-2 * tol).max(1e-12).max(20.0 * rounding_floor(lam, gamma));
         // node values (g, h, estimate) at each level

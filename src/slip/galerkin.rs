@@ -125,7 +125,7 @@ fn solve_level(
     approx: Approximation,
     m: usize,
 ) -> Result<Level> {
-    let normal = problem.normal();
+    let normal = problem.normal()?;
     let nu = normal.pair.nu();
     let lam = normal.a_over_h;
     let eps = nu / (2.0 - nu);
@@ -337,14 +337,14 @@ pub fn solve_slip_galerkin_with(
             "a number strictly between 0 and 1",
         ));
     }
-    let lam = problem.normal().a_over_h;
+    let lam = problem.normal()?.a_over_h;
     let rebuilt;
     let kernels = if options.beta_rule == problem.accuracy().beta_rule {
-        problem.kernels()
+        problem.kernels()?
     } else {
         rebuilt = TangentialKernels::for_pair(
             &TransformCache::new(),
-            &problem.normal().pair,
+            &problem.normal()?.pair,
             lam,
             options.beta_rule,
         );

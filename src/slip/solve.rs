@@ -15,7 +15,11 @@ use crate::normal::{solve_normal_with, NormalSolution};
 use crate::quadrature::composite_rule;
 use crate::tangential::solve::volterra_matrix;
 use crate::tangential::TangentialKernels;
+use crate::kernels::Response;
+use crate::thin::{FastSlipProblem, Problem, Route};
+use crate::thin::route::Plan;
 use crate::transform::TransformCache;
+use std::sync::OnceLock;
 
 /// which of the paper's two approximations (serde: `"stiff"` or `"a"`, `"soft"` or `"b"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
@@ -143,15 +147,31 @@ pub struct SlipSolution {
     pub nodes: usize,
 }
 
-/// a pair at one $a/H$: the normal solution and the tangential kernels, computed once and
-/// shared by every stick ratio.
+/// a pair at one $a/H$, prepared once and shared by every stick ratio: on the dense route
+/// (below [`crate::thin::route::FAST_FROM`], or when the fast route's wide transforms fail)
+/// the normal solution and the tangential kernels; on the fast route
+/// ([`crate::thin::FastSlipProblem`]) the wide transforms, the dense parts built only when a
+/// traction or profile asks for them (up to [`DENSE_PARTS_UP_TO`]).
 #[derive(Debug, Clone)]
 pub struct SlipProblem {
     nu: f64,
     a_over_h: f64,
+    pair: PairCompliance,
+    dense: OnceLock<Dense>,
+    fast: Option<FastSlipProblem>,
+    plan: Plan,
+    options: Accuracy,
+}
+
+/// the $a/H$ up to which a fast-route problem builds the dense solution on demand (for
+/// tractions, profiles and the Galerkin twin; the stress figures stop there too).
+pub const DENSE_PARTS_UP_TO: f64 = 200.0;
+
+/// the dense route's normal solution and tangential kernels.
+#[derive(Debug, Clone)]
+pub(crate) struct Dense {
     normal: NormalSolution,
     kernels: Option<TangentialKernels>,
-    options: Accuracy,
 }
 
 pub(crate) struct Raw {
@@ -164,21 +184,14 @@ pub(crate) struct Raw {
     pub(crate) psi1: Vec<f64>,
 }
 
-impl SlipProblem {
-    /// prepares the problem of `pair` (solves the normal contact), with fresh transforms;
-    /// [`crate::Solver::slip`] reuses a solver's.
-    pub fn new(pair: impl Into<PairCompliance>, a_over_h: f64, options: &Accuracy) -> Result<Self> {
-        Self::new_with(&TransformCache::new(), &pair.into(), a_over_h, options)
-    }
-
-    /// [`Self::new`] with the transforms of `cache`.
-    pub(crate) fn new_with(
+impl Dense {
+    /// the normal solution (two orders below the slip target) and the tangential kernels.
+    fn build(
         cache: &TransformCache,
         pair: &PairCompliance,
         a_over_h: f64,
         options: &Accuracy,
     ) -> Result<Self> {
-        check_non_negative("a_over_h", a_over_h)?;
         let normal = solve_normal_with(
             cache,
             pair,
@@ -194,23 +207,118 @@ impl SlipProblem {
             },
         )?;
         let kernels = TangentialKernels::for_pair(cache, pair, a_over_h, options.beta_rule);
+        Ok(Dense { normal, kernels })
+    }
+}
+
+impl SlipProblem {
+    /// prepares the problem of `pair` (solves the normal contact), with fresh transforms;
+    /// [`crate::Solver::slip`] reuses a solver's.
+    pub fn new(pair: impl Into<PairCompliance>, a_over_h: f64, options: &Accuracy) -> Result<Self> {
+        Self::new_with(&TransformCache::new(), &pair.into(), a_over_h, options)
+    }
+
+    /// [`Self::new`] with the transforms of `cache`, on the route [`crate::thin::plan`]
+    /// chooses for [`Problem::Slip`] (refused before allocating when neither fits).
+    pub(crate) fn new_with(
+        cache: &TransformCache,
+        pair: &PairCompliance,
+        a_over_h: f64,
+        options: &Accuracy,
+    ) -> Result<Self> {
+        check_non_negative("a_over_h", a_over_h)?;
+        let fast_options = crate::thin::route::fast_options(options);
+        let mut plan = crate::thin::plan(Problem::Slip, a_over_h, &fast_options)?;
+        let mut fast = None;
+        if plan.route == Route::Fast && !pair.is_homogeneous() && a_over_h > 0.0 {
+            let x_max = 2.0 * a_over_h;
+            let wide = |r: Response| cache.wide(pair, r, options.beta_rule, x_max);
+            let built = wide(Response::Normal).and_then(|n| {
+                Ok((n, wide(Response::Longitudinal)?, wide(Response::Transverse)?))
+            });
+            match built {
+                Ok((n, l, t)) => {
+                    fast = Some(FastSlipProblem::new(
+                        n,
+                        l,
+                        t,
+                        pair.nu(),
+                        a_over_h,
+                        &fast_options,
+                    )?);
+                }
+                // poles of the kernels near the real axis (very stiff coatings): the dense
+                // route, when it fits
+                Err(e) if plan.dense_bytes <= options.memory_budget => {
+                    let first = e.to_string();
+                    let first = first.split(':').take(2).collect::<Vec<_>>().join(":");
+                    plan.route = Route::Dense;
+                    plan.name = format!(
+                        "dense: Gauss-Legendre Nystrom, LU (the fast route's wide transform \
+                         failed: {first})"
+                    );
+                }
+                Err(e) => return Err(e),
+            }
+        } else {
+            plan.route = Route::Dense;
+            plan.name = "dense: Gauss-Legendre Nystrom, LU".into();
+        }
+        let dense = OnceLock::new();
+        if fast.is_none() {
+            let _ = dense.set(Dense::build(cache, pair, a_over_h, options)?);
+        }
         Ok(SlipProblem {
             nu: pair.nu(),
             a_over_h,
-            normal,
-            kernels,
+            pair: pair.clone(),
+            dense,
+            fast,
+            plan,
             options: *options,
         })
     }
 
-    /// the normal solution the slip problem is built on.
-    pub fn normal(&self) -> &NormalSolution {
-        &self.normal
+    /// the route the stick-ratio solves take, and its name.
+    pub fn plan(&self) -> &Plan {
+        &self.plan
+    }
+
+    /// $a/H$.
+    pub fn a_over_h(&self) -> f64 {
+        self.a_over_h
+    }
+
+    /// the dense route's parts (built on demand on the fast route, up to
+    /// [`DENSE_PARTS_UP_TO`]).
+    fn dense(&self) -> Result<&Dense> {
+        if let Some(d) = self.dense.get() {
+            return Ok(d);
+        }
+        if self.a_over_h > DENSE_PARTS_UP_TO {
+            return Err(Error::invalid(
+                "a_over_h",
+                self.a_over_h,
+                &format!(
+                    "at most {DENSE_PARTS_UP_TO} for the micro-slip traction and profiles (they \
+                     need the dense solution; the fast route gives the stick ratio, loads, \
+                     displacement and centre shear at any a/H)"
+                ),
+            ));
+        }
+        let d = Dense::build(&TransformCache::new(), &self.pair, self.a_over_h, &self.options)?;
+        Ok(self.dense.get_or_init(|| d))
+    }
+
+    /// the normal solution the dense slip problem is built on (built on demand on the fast
+    /// route, up to [`DENSE_PARTS_UP_TO`]).
+    pub fn normal(&self) -> Result<&NormalSolution> {
+        Ok(&self.dense()?.normal)
     }
 
     /// the tangential kernels (`None` for a pair without coating).
-    pub(crate) fn kernels(&self) -> Option<&TangentialKernels> {
-        self.kernels.as_ref()
+    pub(crate) fn kernels(&self) -> Result<Option<&TangentialKernels>> {
+        Ok(self.dense()?.kernels.as_ref())
     }
 
     /// the accuracy the problem was prepared with.
@@ -239,6 +347,33 @@ impl SlipProblem {
                 "a number strictly between 0 and 1",
             ));
         }
+        if let Some(fast) = &self.fast {
+            let f = fast.solve_to(stick_ratio, approximation, tolerance)?;
+            return Ok(SlipSolution::from_outputs(
+                [
+                    f.px_over_f_pz,
+                    f.delta_mu1_a_over_px,
+                    f.center_symmetric_shear,
+                    f.delta_over_f,
+                ],
+                stick_ratio,
+                approximation,
+                f.error_estimate,
+                f.nodes,
+            ));
+        }
+        self.solve_dense(stick_ratio, approximation, tolerance)
+    }
+
+    /// [`Self::solve_to`] on the dense route whatever the plan (for the parts that need the
+    /// dense solution: tractions, profiles; up to [`DENSE_PARTS_UP_TO`] on the fast route).
+    pub(crate) fn solve_dense(
+        &self,
+        stick_ratio: f64,
+        approximation: Approximation,
+        tolerance: f64,
+    ) -> Result<SlipSolution> {
+        self.dense()?;
         let acc = refine(
             "micro-slip solution",
             start_resolution(self.options.start_or(N_START), self.a_over_h, stick_ratio),
@@ -264,6 +399,7 @@ impl SlipProblem {
         n: usize,
         m: usize,
     ) -> Result<Raw> {
+        let dense = self.dense()?;
         let nu = self.nu;
         let eps = nu / (2.0 - nu);
         let lam = self.a_over_h;
@@ -284,7 +420,7 @@ impl SlipProblem {
         let rule = composite_rule(&breaks, (m / 2).max(8));
         let (t, wt) = (rule.nodes, rule.weights);
         let m = t.len();
-        let phi = |x: f64| self.normal.copson(x);
+        let phi = |x: f64| dense.normal.copson(x);
         let phi_t: Vec<f64> = t.iter().map(|&x| phi(x)).collect();
         let phi_g = phi(gamma);
         // rows: the stick nodes and gamma; columns: stick nodes then annulus nodes
@@ -297,7 +433,7 @@ impl SlipProblem {
         let mut kyy = Mat::<f64>::zeros(nr, nc);
         // the soft approximation needs the X-X kernel only: that is where it saves time
         let need_all = approx == Approximation::Stiff;
-        if let Some(k) = &self.kernels {
+        if let Some(k) = &dense.kernels {
             let two_pi = 2.0 / PI;
             for i in 0..nr {
                 let p = lam * rows[i];
@@ -460,7 +596,7 @@ impl SlipProblem {
         let int_x1: f64 = x1.iter().zip(&w).map(|(x, w)| x * w).sum();
         let int_phi_annulus: f64 = phi_t.iter().zip(wt).map(|(p, w)| p * w).sum();
         let px = -(2.0 * PI).sqrt() * (int_x1 - 2.0 * f * int_phi_annulus);
-        let pz = 4.0 * (PI / 2.0).sqrt() * self.normal.copson_integral();
+        let pz = 4.0 * (PI / 2.0).sqrt() * self.normal()?.copson_integral();
         // centre stress (39c) at rho = 0, integrated by parts:
         // -(1/sqrt(2 pi)) [ int_0^g X1'/tau - 2f (int_g^1 Phi/tau^2 - Phi(g)/g)
         //   + eps (2 int_0^g Psi1/tau^2 + Psi1(g)/g) + eps delta (2 int_g^1 Phi - g Phi(g)) ]
@@ -629,15 +765,16 @@ impl SlipProblem {
     /// 2f\int_\gamma^1\frac{\Phi_0'}{\sqrt{\tau^2-\rho^2}}\big]$, and in the annulus $f\tau_{zz}$
     /// (44b), i.e. minus the pressure in these units. Zero outside the contact.
     pub fn soft_shear_profile(&self, stick_ratio: f64, rho: &[f64]) -> Result<Vec<f64>> {
-        let sol = self.solve(stick_ratio, Approximation::Soft)?;
+        let sol = self.solve_dense(stick_ratio, Approximation::Soft, self.options.tolerance)?;
         let n = sol.nodes;
+        let normal = self.normal()?;
         let raw = self.level(stick_ratio, Approximation::Soft, n, 2 * n)?;
         let gamma = stick_ratio;
         let (hs, hw) = half_range_rule(n);
         let shape = crate::tangential::shape::EvenLegendre::through(&hs, &hw, &raw.x1);
-        let pz = 4.0 * (PI / 2.0).sqrt() * self.normal.copson_integral();
+        let pz = 4.0 * (PI / 2.0).sqrt() * normal.copson_integral();
         let units = PI / (raw.f * pz);
-        let dphi = |t: f64| self.normal.dg.eval(t);
+        let dphi = |t: f64| normal.dg.eval(t);
         let q = 40 + n;
         Ok(rho
             .iter()
@@ -646,7 +783,7 @@ impl SlipProblem {
                     return 0.0;
                 }
                 if r >= gamma {
-                    return -self.normal.pressure(r);
+                    return -normal.pressure(r);
                 }
                 // tau = sqrt(r^2 + v^2) removes the inverse square roots
                 let v_c = (gamma * gamma - r * r).sqrt();

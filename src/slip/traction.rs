@@ -53,12 +53,12 @@ impl SlipProblem {
         stick_ratio: f64,
         approximation: Approximation,
     ) -> Result<SurfaceTraction> {
-        let sol = self.solve(stick_ratio, approximation)?;
+        let sol = self.solve_dense(stick_ratio, approximation, self.accuracy().tolerance)?;
         let n = sol.nodes;
         let raw = self.level(stick_ratio, approximation, n, 2 * n)?;
         let gamma = stick_ratio;
         let (hs, hw) = half_range_rule(n);
-        let nu = self.normal().pair.nu();
+        let nu = self.normal()?.pair.nu();
         let eps = nu / (2.0 - nu);
         let (f, delta) = (raw.f, sol.delta_over_f * raw.f);
         // stick circle in u = t/gamma: X1(gamma u), h = Psi1/t^2, t h = gamma u h, t^2 h = gamma^2 u^2 h
@@ -81,7 +81,7 @@ impl SlipProblem {
             .map(|c| gamma * gamma * c)
             .collect();
         // annulus: Phi0, t Phi0, t^2 Phi0 on [gamma, 1] (t = c + h u: t g = c g + h (u g))
-        let normal = self.normal();
+        let normal = self.normal()?;
         let degree = normal.g.coeffs().len() + 8;
         let phi = interval_series(|t| normal.copson(t), gamma, 1.0, degree);
         let (c, hh) = (0.5 * (gamma + 1.0), 0.5 * (1.0 - gamma));
@@ -174,7 +174,7 @@ impl SlipProblem {
         let sol = self.solve(stick_ratio, approximation)?;
         let shear = self.traction(stick_ratio, approximation)?;
         Ok(self
-            .normal()
+            .normal()?
             .traction()
             .plus(&shear.scaled(friction * sol.px_over_f_pz)))
     }

@@ -39,6 +39,8 @@ pub enum Problem {
     Normal,
     /// no-slip tangential loading (two coupled unknown functions).
     Tangential,
+    /// micro-slip (the no-slip unknowns on the stick circle, bordered by $f$ and $\delta$).
+    Slip,
 }
 
 /// the chosen route, its name and the memory estimates behind the choice.
@@ -59,7 +61,7 @@ pub struct Plan {
 pub fn dense_bytes(problem: Problem, a_over_h: f64) -> usize {
     let per = match problem {
         Problem::Normal => 1.0,
-        Problem::Tangential => 2.0,
+        Problem::Tangential | Problem::Slip => 2.0,
     };
     let n = per * 1.5 * (3.6 * a_over_h + 8.0);
     (2.0 * 8.0 * n * n).min(usize::MAX as f64 / 2.0) as usize
@@ -72,6 +74,7 @@ pub fn fast_bytes(problem: Problem, a_over_h: f64, options: &FastOptions) -> usi
     match problem {
         Problem::Normal => one,
         Problem::Tangential => super::tangential::level_bytes(half, options.nodes_per_panel),
+        Problem::Slip => super::slip::level_bytes(half, options.nodes_per_panel),
     }
 }
 
@@ -99,6 +102,7 @@ pub fn plan(problem: Problem, a_over_h: f64, options: &FastOptions) -> Result<Pl
     let what = match problem {
         Problem::Normal => "CG",
         Problem::Tangential => "GMRES",
+        Problem::Slip => "GMRES on the stick circle (panels aligned with it) bordered by the edge conditions",
     };
     let route = if dense <= budget && (a_over_h < FAST_FROM || fast > budget) {
         Route::Dense

@@ -36,6 +36,15 @@ use crate::fredholm::adaptive::refine;
 use crate::slip::{level_outputs, output_change, Approximation};
 use crate::transform::far::WideTransform;
 
+/// the rounding floor of the centre shear on the fast route, $2\varepsilon\lambda^2/\gamma$: the
+/// Copson integral of $X_1'$ takes the derivative of a solution whose rounding is
+/// $\varepsilon\lambda$ relative on panels of width $2/\lambda$ (measured: the change stalls at
+/// 2.4e-8 at $\lambda = 10^4$, $\gamma = 0.5$, where this gives 8.9e-8; not reached at
+/// $\lambda = 10^3$, where the change falls below 2.5e-9).
+pub fn center_floor(a_over_h: f64, stick_ratio: f64) -> f64 {
+    2.0 * f64::EPSILON * (1.0 + a_over_h).powi(2) / stick_ratio.min(1.0)
+}
+
 /// a converged fast micro-slip solution (the outputs of [`crate::slip::SlipSolution`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FastSlip {
@@ -74,7 +83,6 @@ pub struct FastSlipProblem {
 /// the grid of one level: $K$ stick panels of width $h = \gamma/K$, $U$ uniform panels in
 /// all, and the end panel $[Uh, 1]$ (when $1 - Uh$ is not below $10^{-12}h$).
 struct SlipGrid {
-    stick: usize,
     grid: Grid,
     /// end-panel nodes, weights, and offsets from the centre $(U + \frac12)h$ of the panel
     /// the uniform grid would have next.
@@ -103,7 +111,6 @@ impl SlipGrid {
             (vec![], vec![], vec![])
         };
         SlipGrid {
-            stick,
             grid: Grid::with_width(uniform, m, h),
             end,
         }
@@ -117,7 +124,7 @@ impl SlipGrid {
 /// bytes of one level with $U$ uniform half panels: the larger of the normal phase (its
 /// symbol and circulant, the end columns) and the tangential phase (seven symbols, two
 /// circulants, the GMRES basis), and the vectors.
-fn level_bytes(uniform: usize, m: usize) -> usize {
+pub(crate) fn level_bytes(uniform: usize, m: usize) -> usize {
     let p = 2 * uniform;
     let normal = 2 * BlockToeplitz::symbol_bytes(p, m, m) + 2 * uniform * m * m * 8;
     normal.max(super::tangential::level_bytes(uniform, m)) + 24 * uniform * m * 8
@@ -381,8 +388,29 @@ impl FastSlipProblem {
         self.a_over_h
     }
 
+    /// the target accuracy of [`Self::solve`].
+    pub fn tolerance(&self) -> f64 {
+        self.options.tolerance
+    }
+
     /// solves for the stick ratio $\gamma = c/a \in (0, 1)$ in `approximation`.
     pub fn solve(&self, stick_ratio: f64, approximation: Approximation) -> Result<FastSlip> {
+        self.solve_to(stick_ratio, approximation, self.options.tolerance)
+    }
+
+    /// [`Self::solve`] to the target `tolerance`.
+    ///
+    /// the centre shear is a Copson integral of $X_1'$, whose rounding grows like
+    /// $\varepsilon\lambda^2/\gamma$ ([`center_floor`]; measured 2.4e-8 at $a/H = 10^4$,
+    /// $c/a = 0.5$): its change is judged against that floor, not the target, and the returned
+    /// estimate is the largest change of all four outputs, so it exceeds the target where the
+    /// centre shear cannot reach it.
+    pub fn solve_to(
+        &self,
+        stick_ratio: f64,
+        approximation: Approximation,
+        tolerance: f64,
+    ) -> Result<FastSlip> {
         let gamma = stick_ratio;
         if !(gamma.is_finite() && gamma > 0.0 && gamma < 1.0) {
             return Err(Error::invalid(
@@ -396,22 +424,32 @@ impl FastSlipProblem {
         let start = ((gamma * super::normal::start_panels(lambda, o) as f64).ceil() as usize)
             .max(2);
         let limit = ((gamma * o.max_half_panels as f64) as usize).max(2);
+        let centre_floor = center_floor(lambda, gamma);
+        // the change of the outputs, the centre shear's counted only above its own floor
+        let judged = |a: [f64; 4], b: [f64; 4]| -> f64 {
+            let mut a2 = a;
+            a2[2] = b[2];
+            let centre = (a[2] - b[2]).abs() / b[2].abs().max(1e-300);
+            let main = output_change(a2, b, approximation);
+            if centre > centre_floor.max(tolerance) {
+                main.max(centre)
+            } else {
+                main
+            }
+        };
         let acc = refine(
             "fast micro-slip solution",
             start,
             limit,
-            o.tolerance,
+            tolerance,
             crate::slip::rounding_floor(lambda, gamma),
-            |k| self.level(gamma, approximation, k),
-            |a: &mut Level, b: &mut Level| {
-                if std::env::var("SLIP_DEBUG").is_ok() {
-                    let d: Vec<f64> = (0..4).map(|k| (a.outputs[k] - b.outputs[k]).abs() / if k == 3 { 1.0 } else { b.outputs[k].abs() }).collect();
-                    eprintln!("  K {} -> {}: out {:.15e} changes {:.1e} {:.1e} {:.1e} {:.1e} its {} {}", a.nodes, b.outputs[2], b.nodes, d[0], d[1], d[2], d[3], a.iterations, b.iterations); let _ = (a.nodes, b.nodes, a.iterations, b.iterations);
-                }
-                Ok(output_change(a.outputs, b.outputs, approximation))
-            },
+            |k| self.level(gamma, approximation, k, tolerance),
+            |a: &mut Level, b: &mut Level| Ok(judged(a.outputs, b.outputs)),
         )?;
         let l = acc.level;
+        let estimate = acc
+            .estimate
+            .max(output_change(l.outputs, acc.check.outputs, approximation));
         Ok(FastSlip {
             stick_ratio,
             approximation,
@@ -419,14 +457,24 @@ impl FastSlipProblem {
             delta_mu1_a_over_px: l.outputs[1],
             center_symmetric_shear: l.outputs[2],
             delta_over_f: l.outputs[3],
-            error_estimate: acc.estimate,
+            error_estimate: estimate,
             nodes: l.nodes,
             iterations: l.iterations,
         })
     }
 
-    fn level(&self, gamma: f64, approx: Approximation, stick: usize) -> Result<Level> {
-        let (lambda, nu, o) = (self.a_over_h, self.nu, &self.options);
+    fn level(
+        &self,
+        gamma: f64,
+        approx: Approximation,
+        stick: usize,
+        tolerance: f64,
+    ) -> Result<Level> {
+        let (lambda, nu) = (self.a_over_h, self.nu);
+        let o = &FastOptions {
+            tolerance,
+            ..self.options
+        };
         let m = o.nodes_per_panel;
         let sg = SlipGrid::new(gamma, stick, m);
         check_budget("micro-slip", lambda, level_bytes(sg.uniform(), m), o)?;
@@ -497,10 +545,9 @@ impl FastSlipProblem {
                 }
             }
         }
-        // the Nystrom rows at sigma = gamma (both equations) and sigma = 0 (the first), over
+        // the Nystrom rows at sigma = gamma (both equations) and sigma = h (the first), over
         // all columns: stick columns kept, annulus columns contracted with the shapes
         let mut rho = RowsAt::new(ns);
-        let mut rho0 = RowsAt::new(ns);
         let mut rho_h = RowsAt::new(ns);
         let h = sg.grid.h;
         let columns = (0..nu_)
@@ -508,18 +555,15 @@ impl FastSlipProblem {
             .chain((0..tau_e.len()).map(|e| (tau_e[e], w_e[e], Some(phi_e[e]), usize::MAX)));
         for (tau, wt, shape, j) in columns {
             let e = k.entries(lambda, gamma, tau, wt);
-            let e0 = k.first_row(lambda, 0.0, tau, wt);
             let eh = k.first_row(lambda, h, tau, wt);
             match shape {
                 None => {
                     rho.set(j, e);
-                    rho0.set(j, [e0, [0.0, 0.0]]);
                     rho_h.set(j, [eh, [0.0, 0.0]]);
                 }
                 Some(ph) => {
                     let (sf, sd) = (-2.0 * ph, tau * tau * ph);
                     rho.add_shapes(e, sf, sd);
-                    rho0.add_shapes([e0, [0.0, 0.0]], sf, sd);
                     rho_h.add_shapes([eh, [0.0, 0.0]], sf, sd);
                 }
             }
@@ -534,8 +578,8 @@ impl FastSlipProblem {
             p.resize(nu_, 0.0);
             p
         };
-        let krylov_tol = std::env::var("SLIP_KTOL").ok().and_then(|v| v.parse().ok()).unwrap_or((1e-3 * o.tolerance).max(2e-15 * (1.0 + lambda)));
-        let accept = (1e-2 * o.tolerance).max(1e-14 * (1.0 + lambda));
+        let krylov_tol = (1e-3 * tolerance).max(2e-15 * (1.0 + lambda));
+        let accept = (1e-2 * tolerance).max(1e-14 * (1.0 + lambda));
         // the condition rows: (42a) rho_x z + f (rho_x,f - 2(2 - nu) Phi0(g)) + delta rho_x,d = c0,
         // (42b) (nu/g) int X + rho_y z + f (rho_y,f + 2 nu Phi0(g)) + delta (rho_y,d + g^2 Phi0(g)/kk) = 0
         let d_a = [
@@ -683,18 +727,12 @@ impl FastSlipProblem {
         let int_phi: f64 = int_phi_annulus + (0..ns).map(|j| w[j] * phi[j]).sum::<f64>();
         let px = -(2.0 * PI).sqrt() * (int_x1 - 2.0 * f * int_phi_annulus);
         let pz = 4.0 * (PI / 2.0).sqrt() * int_phi;
-        let x1_0 = (c0 - rho0.dot_x(&x, &y) - f * rho0.xf - delta * rho0.xd) / (2.0 - nu);
         let x1_g = -2.0 * f * phi_g;
-        let i_x_old = (x1_g - x1_0) / gamma
-            + (0..ns).map(|j| w[j] * (x[j] - x1_0) / (sigma[j] * sigma[j])).sum::<f64>();
         // the first panel by its even Legendre interpolant, the rest integrated by parts
         let x1_h = (c0 - rho_h.dot_x(&x, &y) - f * rho_h.xf - delta * rho_h.xd) / (2.0 - nu);
         let u: Vec<f64> = (0..m).map(|j| sigma[j] / h).collect();
         let i_x = centre_integral(&u, &x[..m])? / h + x1_g / gamma - x1_h / h
             + (m..ns).map(|j| w[j] * x[j] / (sigma[j] * sigma[j])).sum::<f64>();
-        if std::env::var("SLIP_DEBUG").is_ok() {
-            eprintln!("    i_x {i_x:.15e} old {i_x_old:.15e} x1(0) {x1_0:.15e} x1(h) {x1_h:.15e}");
-        }
         let i_phi = -phi_g / gamma
             + (ns..nu_).map(|j| w[j] * phi[j] / (sigma[j] * sigma[j])).sum::<f64>()
             + (0..tau_e.len()).map(|e| w_e[e] * phi_e[e] / (tau_e[e] * tau_e[e])).sum::<f64>();

@@ -153,6 +153,10 @@ pub struct SlipJson {
     pub delta_over_f: f64,
     /// relative error estimate.
     pub error_estimate: f64,
+    /// stick-circle nodes of the returned level.
+    pub nodes: usize,
+    /// the solver that ran (the dense solver, or the fast thin-coating one from a/H = 30).
+    pub route: String,
 }
 
 /// the `tangential` member of the JSON answer.
@@ -241,7 +245,8 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
     let slip = match args.stick_ratio {
         Some(c) => {
             let o = Accuracy::with_tolerance(tolerance.max(1e-12));
-            let r = SlipProblem::new(materials, a_over_h, &o)?.solve(c, args.approx.into())?;
+            let problem = SlipProblem::new(materials, a_over_h, &o)?;
+            let r = problem.solve(c, args.approx.into())?;
             for v in [
                 r.px_over_f_pz,
                 r.delta_mu1_a_over_px,
@@ -249,7 +254,7 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
             ] {
                 finite_check("micro-slip output", v)?;
             }
-            Some(r)
+            Some((r, problem.plan().name.clone()))
         }
         None => None,
     };
@@ -282,7 +287,7 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 nodes: t.nodes,
                 route: route.clone(),
             }),
-            slip: slip.as_ref().map(|r| SlipJson {
+            slip: slip.as_ref().map(|(r, route)| SlipJson {
                 stick_ratio: r.stick_ratio,
                 approximation: r.approximation.name(),
                 px_over_f_pz: r.px_over_f_pz,
@@ -290,6 +295,8 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 center_symmetric_shear: r.center_symmetric_shear,
                 delta_over_f: r.delta_over_f,
                 error_estimate: r.error_estimate,
+                nodes: r.nodes,
+                route: route.clone(),
             }),
             fretting,
         };
@@ -306,16 +313,17 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 t.compliance, t.error_estimate
             ));
         }
-        if let Some(r) = &slip {
+        if let Some((r, route)) = &slip {
             text.push_str(&format!(
-                "micro-slip ({} approximation), c/a = {}:\n  P_x/(f P_z) = {:.10}\n  Delta mu1 a / P_x = {:.10}   (one body)\n  (1/2)[tau_zr - tau_ztheta](0) / (P_x/(pi a^2)) = {:.10}\n  delta/f = {:.10}\n  relative error estimate {:.1e}\n",
+                "micro-slip ({} approximation), c/a = {}:\n  P_x/(f P_z) = {:.10}\n  Delta mu1 a / P_x = {:.10}   (one body)\n  (1/2)[tau_zr - tau_ztheta](0) / (P_x/(pi a^2)) = {:.10}\n  delta/f = {:.10}\n  relative error estimate {:.1e}; {}\n",
                 r.approximation.name(),
                 r.stick_ratio,
                 r.px_over_f_pz,
                 r.delta_mu1_a_over_px,
                 r.center_symmetric_shear,
                 r.delta_over_f,
-                r.error_estimate
+                r.error_estimate,
+                route
             ));
         }
         if let Some(f) = &fretting {

@@ -368,7 +368,8 @@ pub fn figure7(out: &Path) -> Result<Vec<String>> {
     for (k, (_, m)) in figure_pairs().iter().enumerate() {
         let p = solver.slip(m, 5.0)?;
         let mut curves = Vec::new();
-        let bound: Vec<f64> = rho.iter().map(|&r| p.normal().pressure(r)).collect();
+        let normal = p.normal()?;
+        let bound: Vec<f64> = rho.iter().map(|&r| normal.pressure(r)).collect();
         for &c in &FIG7_STICK {
             let v: Vec<f64> = p.soft_shear_profile(c, &rho)?.iter().map(|x| -x).collect();
             let exceed = v.iter().zip(&bound).fold(0.0f64, |e, (a, b)| e.max(a - b));

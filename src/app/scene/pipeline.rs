@@ -499,6 +499,15 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                     lam,
                     &Accuracy::with_tolerance(scene.tolerance.max(1e-12)),
                 )?;
+                if let Some(step) = r.plan.iter_mut().find(|s| s.effect.starts_with("micro-slip")) {
+                    step.method = format!(
+                        "{}, {} approximation, {}{}",
+                        problem.plan().name,
+                        scene.approximation.name(),
+                        kernel_name(&pair),
+                        uncoupled(&pair)
+                    );
+                }
                 // below the load at which c/a = STICK_RANGE.1 (0.999) the stick circle
                 // covers the contact to within 1e-3 of its radius: the no-slip values
                 // apply to that accuracy (and exactly at P_x = 0)
