@@ -5,19 +5,19 @@ use std::f64::consts::PI;
 
 use faer::Mat;
 
+use crate::accuracy::Accuracy;
 use crate::error::{Error, Result};
 use crate::fredholm::adaptive::refine;
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
-use crate::accuracy::Accuracy;
 use crate::kernels::PairCompliance;
+use crate::kernels::Response;
 use crate::materials::check_non_negative;
 use crate::normal::{solve_normal_with, NormalSolution};
 use crate::quadrature::composite_rule;
 use crate::tangential::solve::volterra_matrix;
 use crate::tangential::TangentialKernels;
-use crate::kernels::Response;
-use crate::thin::{FastSlipProblem, Problem, Route};
 use crate::thin::route::Plan;
+use crate::thin::{FastSlipProblem, Problem, Route};
 use crate::transform::TransformCache;
 use std::sync::OnceLock;
 
@@ -218,6 +218,33 @@ impl SlipProblem {
         Self::new_with(&TransformCache::new(), &pair.into(), a_over_h, options)
     }
 
+    /// [`Self::new`] on the dense route whatever the size (the twin of the fast route on the
+    /// overlap; refused with the dense solver's limits beyond it).
+    pub fn new_dense(
+        pair: impl Into<PairCompliance>,
+        a_over_h: f64,
+        options: &Accuracy,
+    ) -> Result<Self> {
+        check_non_negative("a_over_h", a_over_h)?;
+        let pair = pair.into();
+        let cache = TransformCache::new();
+        let fast_options = crate::thin::route::fast_options(options);
+        let mut plan = crate::thin::plan(Problem::Slip, a_over_h, &fast_options)?;
+        plan.route = Route::Dense;
+        plan.name = "dense: Gauss-Legendre Nystrom, LU".into();
+        let dense = OnceLock::new();
+        let _ = dense.set(Dense::build(&cache, &pair, a_over_h, options)?);
+        Ok(SlipProblem {
+            nu: pair.nu(),
+            a_over_h,
+            pair,
+            dense,
+            fast: None,
+            plan,
+            options: *options,
+        })
+    }
+
     /// [`Self::new`] with the transforms of `cache`, on the route [`crate::thin::plan`]
     /// chooses for [`Problem::Slip`] (refused before allocating when neither fits).
     pub(crate) fn new_with(
@@ -234,7 +261,11 @@ impl SlipProblem {
             let x_max = 2.0 * a_over_h;
             let wide = |r: Response| cache.wide(pair, r, options.beta_rule, x_max);
             let built = wide(Response::Normal).and_then(|n| {
-                Ok((n, wide(Response::Longitudinal)?, wide(Response::Transverse)?))
+                Ok((
+                    n,
+                    wide(Response::Longitudinal)?,
+                    wide(Response::Transverse)?,
+                ))
             });
             match built {
                 Ok((n, l, t)) => {
@@ -306,7 +337,12 @@ impl SlipProblem {
                 ),
             ));
         }
-        let d = Dense::build(&TransformCache::new(), &self.pair, self.a_over_h, &self.options)?;
+        let d = Dense::build(
+            &TransformCache::new(),
+            &self.pair,
+            self.a_over_h,
+            &self.options,
+        )?;
         Ok(self.dense.get_or_init(|| d))
     }
 

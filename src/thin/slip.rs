@@ -36,15 +36,6 @@ use crate::fredholm::adaptive::refine;
 use crate::slip::{level_outputs, output_change, Approximation};
 use crate::transform::far::WideTransform;
 
-/// the rounding floor of the centre shear on the fast route, $2\varepsilon\lambda^2/\gamma$: the
-/// Copson integral of $X_1'$ takes the derivative of a solution whose rounding is
-/// $\varepsilon\lambda$ relative on panels of width $2/\lambda$ (measured: the change stalls at
-/// 2.4e-8 at $\lambda = 10^4$, $\gamma = 0.5$, where this gives 8.9e-8; not reached at
-/// $\lambda = 10^3$, where the change falls below 2.5e-9).
-pub fn center_floor(a_over_h: f64, stick_ratio: f64) -> f64 {
-    2.0 * f64::EPSILON * (1.0 + a_over_h).powi(2) / stick_ratio.min(1.0)
-}
-
 /// a converged fast micro-slip solution (the outputs of [`crate::slip::SlipSolution`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FastSlip {
@@ -276,13 +267,17 @@ fn normal_on_grid(
     let mut d = vec![0.0; q * q];
     for e in 0..q {
         for f in 0..q {
-            let k = t.value(lambda * (tau_e[e] - tau_e[f])) + t.value(lambda * (tau_e[e] + tau_e[f]));
+            let k =
+                t.value(lambda * (tau_e[e] - tau_e[f])) + t.value(lambda * (tau_e[e] + tau_e[f]));
             d[e * q + f] = if e == f { 1.0 } else { 0.0 } + se[e] * se[f] * k;
         }
     }
     let d_factor = if q > 0 {
         cholesky(&d, q).ok_or_else(|| {
-            Error::not_converged("fast micro-slip normal system", "the end block is not positive")
+            Error::not_converged(
+                "fast micro-slip normal system",
+                "the end block is not positive",
+            )
         })?
     } else {
         vec![]
@@ -399,12 +394,6 @@ impl FastSlipProblem {
     }
 
     /// [`Self::solve`] to the target `tolerance`.
-    ///
-    /// the centre shear is a Copson integral of $X_1'$, whose rounding grows like
-    /// $\varepsilon\lambda^2/\gamma$ ([`center_floor`]; measured 2.4e-8 at $a/H = 10^4$,
-    /// $c/a = 0.5$): its change is judged against that floor, not the target, and the returned
-    /// estimate is the largest change of all four outputs, so it exceeds the target where the
-    /// centre shear cannot reach it.
     pub fn solve_to(
         &self,
         stick_ratio: f64,
@@ -421,22 +410,9 @@ impl FastSlipProblem {
         }
         let lambda = self.a_over_h;
         let o = &self.options;
-        let start = ((gamma * super::normal::start_panels(lambda, o) as f64).ceil() as usize)
-            .max(2);
+        let start =
+            ((gamma * super::normal::start_panels(lambda, o) as f64).ceil() as usize).max(2);
         let limit = ((gamma * o.max_half_panels as f64) as usize).max(2);
-        let centre_floor = center_floor(lambda, gamma);
-        // the change of the outputs, the centre shear's counted only above its own floor
-        let judged = |a: [f64; 4], b: [f64; 4]| -> f64 {
-            let mut a2 = a;
-            a2[2] = b[2];
-            let centre = (a[2] - b[2]).abs() / b[2].abs().max(1e-300);
-            let main = output_change(a2, b, approximation);
-            if centre > centre_floor.max(tolerance) {
-                main.max(centre)
-            } else {
-                main
-            }
-        };
         let acc = refine(
             "fast micro-slip solution",
             start,
@@ -444,12 +420,10 @@ impl FastSlipProblem {
             tolerance,
             crate::slip::rounding_floor(lambda, gamma),
             |k| self.level(gamma, approximation, k, tolerance),
-            |a: &mut Level, b: &mut Level| Ok(judged(a.outputs, b.outputs)),
+            |a: &mut Level, b: &mut Level| Ok(output_change(a.outputs, b.outputs, approximation)),
         )?;
         let l = acc.level;
-        let estimate = acc
-            .estimate
-            .max(output_change(l.outputs, acc.check.outputs, approximation));
+        let estimate = acc.estimate;
         Ok(FastSlip {
             stick_ratio,
             approximation,
@@ -493,9 +467,18 @@ impl FastSlipProblem {
         let c_nu = k.c_nu();
         let lp = lambda / PI;
         // the annulus shapes on the uniform nodes (zero on the stick panels)
-        let af: Vec<f64> = (0..nu_).map(|i| if i < ns { 0.0 } else { -2.0 * phi[i] }).collect();
-        let ad: Vec<f64> =
-            (0..nu_).map(|i| if i < ns { 0.0 } else { sigma[i] * sigma[i] * phi[i] }).collect();
+        let af: Vec<f64> = (0..nu_)
+            .map(|i| if i < ns { 0.0 } else { -2.0 * phi[i] })
+            .collect();
+        let ad: Vec<f64> = (0..nu_)
+            .map(|i| {
+                if i < ns {
+                    0.0
+                } else {
+                    sigma[i] * sigma[i] * phi[i]
+                }
+            })
+            .collect();
         let zeros = vec![0.0; nu_];
         let (mut r1f, mut r2f) = op.apply(&af, &zeros);
         let (mut r1d, mut r2d) = op.apply(&zeros, &ad);
@@ -506,9 +489,12 @@ impl FastSlipProblem {
         if !tau_e.is_empty() {
             let smooth = k.sector().map(|(x0, s)| (x0 / lambda, s));
             let vf: Vec<f64> = (0..tau_e.len()).map(|e| -2.0 * w_e[e] * phi_e[e]).collect();
-            let vd2: Vec<f64> =
-                (0..tau_e.len()).map(|e| w_e[e] * tau_e[e] * tau_e[e] * phi_e[e]).collect();
-            let vd1: Vec<f64> = (0..tau_e.len()).map(|e| w_e[e] * tau_e[e] * phi_e[e]).collect();
+            let vd2: Vec<f64> = (0..tau_e.len())
+                .map(|e| w_e[e] * tau_e[e] * tau_e[e] * phi_e[e])
+                .collect();
+            let vd1: Vec<f64> = (0..tau_e.len())
+                .map(|e| w_e[e] * tau_e[e] * phi_e[e])
+                .collect();
             let sum = |f: &dyn Fn(f64) -> f64, v: &[f64], sign: f64| {
                 end_sums(&sg, lambda, stick, smooth, f, v, sign)
             };
@@ -545,33 +531,33 @@ impl FastSlipProblem {
                 }
             }
         }
-        // the Nystrom rows at sigma = gamma (both equations) and sigma = h (the first), over
+        // the Nystrom rows at sigma = gamma (both equations), over
         // all columns: stick columns kept, annulus columns contracted with the shapes
         let mut rho = RowsAt::new(ns);
-        let mut rho_h = RowsAt::new(ns);
         let h = sg.grid.h;
         let columns = (0..nu_)
             .map(|j| (sigma[j], w[j], if j < ns { None } else { Some(phi[j]) }, j))
             .chain((0..tau_e.len()).map(|e| (tau_e[e], w_e[e], Some(phi_e[e]), usize::MAX)));
         for (tau, wt, shape, j) in columns {
             let e = k.entries(lambda, gamma, tau, wt);
-            let eh = k.first_row(lambda, h, tau, wt);
             match shape {
                 None => {
                     rho.set(j, e);
-                    rho_h.set(j, [eh, [0.0, 0.0]]);
                 }
                 Some(ph) => {
                     let (sf, sd) = (-2.0 * ph, tau * tau * ph);
                     rho.add_shapes(e, sf, sd);
-                    rho_h.add_shapes([eh, [0.0, 0.0]], sf, sd);
                 }
             }
         }
         let c0 = -4.0 * (2.0 / PI).sqrt();
         let kk = (2.0 - nu) / (4.0 * (1.0 - nu));
         // unknown scales: f = f~ / s, delta = delta~ / s, s the largest |Phi0|
-        let s = normal.g.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(f64::MIN_POSITIVE);
+        let s = normal
+            .g
+            .iter()
+            .fold(0.0f64, |a, v| a.max(v.abs()))
+            .max(f64::MIN_POSITIVE);
         let kappa = (ns as f64).sqrt();
         let pad = |v: &[f64]| -> Vec<f64> {
             let mut p = v.to_vec();
@@ -582,10 +568,7 @@ impl FastSlipProblem {
         let accept = (1e-2 * tolerance).max(1e-14 * (1.0 + lambda));
         // the condition rows: (42a) rho_x z + f (rho_x,f - 2(2 - nu) Phi0(g)) + delta rho_x,d = c0,
         // (42b) (nu/g) int X + rho_y z + f (rho_y,f + 2 nu Phi0(g)) + delta (rho_y,d + g^2 Phi0(g)/kk) = 0
-        let d_a = [
-            (rho.xf - 2.0 * (2.0 - nu) * phi_g) / s,
-            rho.xd / s,
-        ];
+        let d_a = [(rho.xf - 2.0 * (2.0 - nu) * phi_g) / s, rho.xd / s];
         let d_b = [
             (rho.yf + 2.0 * nu * phi_g) / s,
             (rho.yd + gamma * gamma * phi_g / kk) / s,
@@ -651,8 +634,7 @@ impl FastSlipProblem {
                 let (c1, c2) = (r[n] - ru[0], r[n + 1] - ru[1]);
                 let ft = (schur[1][1] * c1 - schur[0][1] * c2) / det;
                 let dt = (schur[0][0] * c2 - schur[1][0] * c1) / det;
-                let mut out: Vec<f64> =
-                    (0..n).map(|i| u0[i] - wf[i] * ft - wd[i] * dt).collect();
+                let mut out: Vec<f64> = (0..n).map(|i| u0[i] - wf[i] * ft - wd[i] * dt).collect();
                 out.push(ft);
                 out.push(dt);
                 out
@@ -718,7 +700,13 @@ impl FastSlipProblem {
                 RESTART,
                 o.max_iterations,
             )?;
-            (z[..n].to_vec(), vec![0.0; n], z[n] / s, 0.0, conv.iterations)
+            (
+                z[..n].to_vec(),
+                vec![0.0; n],
+                z[n] / s,
+                0.0,
+                conv.iterations,
+            )
         };
         // the outputs (the dense solver's formulas, `crate::slip`)
         let int_x1: f64 = (0..ns).map(|j| w[j] * x[j]).sum();
@@ -727,18 +715,43 @@ impl FastSlipProblem {
         let int_phi: f64 = int_phi_annulus + (0..ns).map(|j| w[j] * phi[j]).sum::<f64>();
         let px = -(2.0 * PI).sqrt() * (int_x1 - 2.0 * f * int_phi_annulus);
         let pz = 4.0 * (PI / 2.0).sqrt() * int_phi;
-        let x1_g = -2.0 * f * phi_g;
-        // the first panel by its even Legendre interpolant, the rest integrated by parts
-        let x1_h = (c0 - rho_h.dot_x(&x, &y) - f * rho_h.xf - delta * rho_h.xd) / (2.0 - nu);
+        // int_0^gamma X1'/tau: the first panel by its even Legendre interpolant, the others
+        // by the derivative of their Lagrange interpolants (no values at panel ends, whose
+        // division by h cost a factor a/H: the change stalled at 3e-10 at a/H = 100)
         let u: Vec<f64> = (0..m).map(|j| sigma[j] / h).collect();
-        let i_x = centre_integral(&u, &x[..m])? / h + x1_g / gamma - x1_h / h
-            + (m..ns).map(|j| w[j] * x[j] / (sigma[j] * sigma[j])).sum::<f64>();
+        let dm = differentiation_matrix(&sg.grid.offsets, &sg.grid.weights, h);
+        let i_x = centre_integral(&u, &x[..m])?.0 / h
+            + (1..stick)
+                .map(|k| {
+                    (0..m)
+                        .map(|a| {
+                            let d: f64 = (0..m).map(|b| dm[a * m + b] * x[k * m + b]).sum();
+                            w[k * m + a] * d / sigma[k * m + a]
+                        })
+                        .sum::<f64>()
+                })
+                .sum::<f64>();
         let i_phi = -phi_g / gamma
-            + (ns..nu_).map(|j| w[j] * phi[j] / (sigma[j] * sigma[j])).sum::<f64>()
-            + (0..tau_e.len()).map(|e| w_e[e] * phi_e[e] / (tau_e[e] * tau_e[e])).sum::<f64>();
+            + (ns..nu_)
+                .map(|j| w[j] * phi[j] / (sigma[j] * sigma[j]))
+                .sum::<f64>()
+            + (0..tau_e.len())
+                .map(|e| w_e[e] * phi_e[e] / (tau_e[e] * tau_e[e]))
+                .sum::<f64>();
         let psi_g = delta * gamma * gamma * phi_g;
-        let i_psi = 2.0 * (0..ns).map(|j| w[j] * y[j] / (sigma[j] * sigma[j])).sum::<f64>()
-            + psi_g / gamma;
+        // int_0^gamma Psi1/tau^2: Psi1(0) = 0, so the first panel is int (p - p(0))/tau^2 of
+        // its even interpolant (the plain rule there grew like Psi1's rounding at the first
+        // node over its square: the centre shear drifted by 1e-6 per level at Gamma = 1e3)
+        let i_psi = if stiff {
+            let (ci, jump) = centre_integral(&u, &y[..m])?;
+            2.0 * ((ci - jump) / h
+                + (m..ns)
+                    .map(|j| w[j] * y[j] / (sigma[j] * sigma[j]))
+                    .sum::<f64>())
+                + psi_g / gamma
+        } else {
+            0.0
+        };
         let i_phi3 = -gamma * phi_g + 2.0 * int_phi_annulus;
         let eps = nu / (2.0 - nu);
         let tau0 =
@@ -751,9 +764,35 @@ impl FastSlipProblem {
     }
 }
 
-/// $\int_0^1 p'(u)/u\,du$ for the even polynomial $p = \sum_{k<m}c_kP_{2k}$ through the values
-/// `v` at the points `u` of $(0, 1)$.
-fn centre_integral(u: &[f64], v: &[f64]) -> Result<f64> {
+/// the derivative matrix $D_{ab} = \ell_b'(o_a)$ of the Lagrange basis on the panel's Gauss
+/// nodes `offsets` (barycentric form; `weights` the panel's Gauss weights, `h` its width).
+fn differentiation_matrix(offsets: &[f64], weights: &[f64], h: f64) -> Vec<f64> {
+    let m = offsets.len();
+    let bw: Vec<f64> = (0..m)
+        .map(|a| {
+            let t = 2.0 * offsets[a] / h;
+            (if a % 2 == 0 { 1.0 } else { -1.0 }) * ((1.0 - t * t) * weights[a]).sqrt()
+        })
+        .collect();
+    let mut d = vec![0.0; m * m];
+    for a in 0..m {
+        let mut diag = 0.0;
+        for b in 0..m {
+            if a != b {
+                let v = bw[b] / bw[a] / (offsets[a] - offsets[b]);
+                d[a * m + b] = v;
+                diag -= v;
+            }
+        }
+        d[a * m + a] = diag;
+    }
+    d
+}
+
+/// $\int_0^1 p'(u)/u\,du$ and $p(1) - p(0)$ for the even polynomial $p = \sum_{k<m}c_kP_{2k}$
+/// through the values `v` at the points `u` of $(0, 1)$ (so that
+/// $\int_0^1 (p - p(0))/u^2\,du = \int_0^1 p'/u\,du - p(1) + p(0)$ without cancellation).
+fn centre_integral(u: &[f64], v: &[f64]) -> Result<(f64, f64)> {
     let m = u.len();
     let even = |x: f64| -> (Vec<f64>, Vec<f64>) {
         let (mut p, mut d) = (vec![0.0; 2 * m], vec![0.0; 2 * m]);
@@ -761,17 +800,22 @@ fn centre_integral(u: &[f64], v: &[f64]) -> Result<f64> {
         (p, d)
     };
     // the collocation matrix P_2k(u_j), solved by elimination with partial pivoting
-    let mut a: Vec<f64> = (0..m).flat_map(|j| {
-        let (p, _) = even(u[j]);
-        (0..m).map(move |k| p[2 * k])
-    }).collect();
+    let mut a: Vec<f64> = (0..m)
+        .flat_map(|j| {
+            let (p, _) = even(u[j]);
+            (0..m).map(move |k| p[2 * k])
+        })
+        .collect();
     let mut c = v.to_vec();
     for col in 0..m {
         let piv = (col..m)
             .max_by(|&i, &j| a[i * m + col].abs().total_cmp(&a[j * m + col].abs()))
             .unwrap_or(col);
         if a[piv * m + col] == 0.0 {
-            return Err(Error::not_converged("centre shear", "a singular interpolation"));
+            return Err(Error::not_converged(
+                "centre shear",
+                "a singular interpolation",
+            ));
         }
         for k in 0..m {
             a.swap(col * m + k, piv * m + k);
@@ -796,7 +840,14 @@ fn centre_integral(u: &[f64], v: &[f64]) -> Result<f64> {
         let (_, d) = even(t);
         total += wt * (0..m).map(|k| c[k] * d[2 * k]).sum::<f64>() / t;
     }
-    Ok(total)
+    // p(1) - p(0): P_2k(1) = 1, P_2k(0) = (-1)^k (2k)! / (4^k (k!)^2)
+    let (mut p0, mut pk0) = (0.0, 1.0);
+    for (k, ck) in c.iter().enumerate() {
+        p0 += ck * pk0;
+        pk0 *= -((2 * k + 1) as f64) / ((2 * k + 2) as f64);
+    }
+    let p1: f64 = c.iter().sum();
+    Ok((total, p1 - p0))
 }
 
 /// a Nystrom row pair at one $\sigma$: the coefficients of the stick unknowns and the annulus
