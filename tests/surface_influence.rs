@@ -25,44 +25,49 @@ fn field(n: usize, seed: u64) -> Vec<f64> {
 }
 
 /// DC-FFT products equal the aperiodic sums $u_m = \sum_n c_{m-n} p_n$ (to rounding: the
-/// tolerance is $10^{-13}$ of $\sum|c||p|$, about 100 times the FFT's rounding), on a
-/// rectangular grid and for the coupled tangential components.
+/// tolerance is $10^{-13}$ of $\sum|c||p|$, about 100 times the FFT's rounding), on rectangular
+/// grids and for the coupled tangential components; the shapes include odd padded lengths
+/// ($27 = 3^3$, $81 = 3^4$, $9$), whose last row-spectrum entry is an ordinary frequency (a
+/// Nyquist-style truncation of its imaginary part once made products on such grids wrong by
+/// $10^{-3}$).
 #[test]
 fn dc_fft_equals_direct_sum() {
     let pair = SurfacePair::identical(coated(2.0, 0.3, 0.25, 0.4)).unwrap();
-    let mut grid = Grid::centred(9, 1.0).unwrap();
-    grid.ny = 6;
-    let coefficients = InfluenceCoefficients::new(&pair, &grid);
     let mut planner = FftPlanner::new();
-    let mut normal = NormalOperator::new(&coefficients, &mut planner);
-    let mut tangential = TangentialOperator::new(&coefficients, &mut planner);
-    let n = grid.len();
-    let (p, qx, qy) = (field(n, 1), field(n, 2), field(n, 3));
-    let mut u = vec![0.0; n];
-    normal.apply(&p, &mut u);
-    let (mut ux, mut uy) = (vec![0.0; n], vec![0.0; n]);
-    tangential.apply(&qx, &qy, &mut ux, &mut uy);
-    let mut worst = 0.0f64;
-    for m in 0..n {
-        let (mi, mj) = ((m / grid.ny) as i64, (m % grid.ny) as i64);
-        let (mut d, mut dx, mut dy, mut scale) = (0.0, 0.0, 0.0, 0.0);
-        for k in 0..n {
-            let (ki, kj) = ((k / grid.ny) as i64, (k % grid.ny) as i64);
-            let c = coefficients.at(mi - ki, mj - kj);
-            d += c[0] * p[k];
-            dx += c[1] * qx[k] + c[3] * qy[k];
-            dy += c[3] * qx[k] + c[2] * qy[k];
-            scale += c[0].abs() + c[1].abs() + c[2].abs() + c[3].abs();
+    for (nx, ny) in [(9usize, 6usize), (14, 5), (41, 3)] {
+        let mut grid = Grid::centred(nx, 1.0).unwrap();
+        grid.ny = ny;
+        let coefficients = InfluenceCoefficients::new(&pair, &grid);
+        let mut normal = NormalOperator::new(&coefficients, &mut planner);
+        let mut tangential = TangentialOperator::new(&coefficients, &mut planner);
+        let n = grid.len();
+        let (p, qx, qy) = (field(n, 1), field(n, 2), field(n, 3));
+        let mut u = vec![0.0; n];
+        normal.apply(&p, &mut u);
+        let (mut ux, mut uy) = (vec![0.0; n], vec![0.0; n]);
+        tangential.apply(&qx, &qy, &mut ux, &mut uy);
+        let mut worst = 0.0f64;
+        for m in 0..n {
+            let (mi, mj) = ((m / grid.ny) as i64, (m % grid.ny) as i64);
+            let (mut d, mut dx, mut dy, mut scale) = (0.0, 0.0, 0.0, 0.0);
+            for k in 0..n {
+                let (ki, kj) = ((k / grid.ny) as i64, (k % grid.ny) as i64);
+                let c = coefficients.at(mi - ki, mj - kj);
+                d += c[0] * p[k];
+                dx += c[1] * qx[k] + c[3] * qy[k];
+                dy += c[3] * qx[k] + c[2] * qy[k];
+                scale += c[0].abs() + c[1].abs() + c[2].abs() + c[3].abs();
+            }
+            for (a, b) in [(u[m], d), (ux[m], dx), (uy[m], dy)] {
+                worst = worst.max((a - b).abs() / scale);
+            }
         }
-        for (a, b) in [(u[m], d), (ux[m], dx), (uy[m], dy)] {
-            worst = worst.max((a - b).abs() / scale);
-        }
+        println!("{nx} x {ny}: DC-FFT vs direct sum: max |difference| / sum|c| = {worst:.2e}");
+        assert!(
+            worst < 1e-13,
+            "{nx} x {ny}: DC-FFT differs from the direct sum by {worst:.2e} of sum|c||p|"
+        );
     }
-    println!("DC-FFT vs direct sum: max |difference| / sum|c| = {worst:.2e}");
-    assert!(
-        worst < 1e-13,
-        "DC-FFT differs from the direct sum by {worst:.2e}"
-    );
 }
 
 /// the tabulated radial transforms against the independent adaptive Clenshaw-Curtis route at

@@ -156,10 +156,13 @@ impl Convolver {
             for (j, c) in self.row_spectrum.iter_mut().enumerate() {
                 *c = spectrum[j * self.mx + i];
             }
-            // the data are real: the first and last entries of a row spectrum are real up to
-            // rounding
+            // the data are real: the first entry of a row spectrum is real up to rounding, and
+            // so is the last for an even length (the Nyquist term; for an odd length the last
+            // entry is an ordinary frequency with an imaginary part)
             self.row_spectrum[0].im = 0.0;
-            self.row_spectrum[self.half - 1].im = 0.0;
+            if self.my % 2 == 0 {
+                self.row_spectrum[self.half - 1].im = 0.0;
+            }
             let _ = self.c2r.process_with_scratch(
                 &mut self.row_spectrum,
                 &mut self.row,
