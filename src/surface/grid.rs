@@ -91,6 +91,28 @@ impl Grid {
         (0..self.len()).map(|k| self.centre(k))
     }
 
+    /// bilinear interpolation of the cell-centre field `values` of this grid at the cell
+    /// centres of `to` (zero beyond this grid's outermost centres).
+    pub fn interpolate(&self, values: &[f64], to: &Grid) -> Vec<f64> {
+        let at = |i: i64, j: i64| -> f64 {
+            if i < 0 || j < 0 || i >= self.nx as i64 || j >= self.ny as i64 {
+                0.0
+            } else {
+                values[i as usize * self.ny + j as usize]
+            }
+        };
+        to.centres()
+            .map(|(x, y)| {
+                let (u, v) = ((x - self.x0) / self.h, (y - self.y0) / self.h);
+                let (i, j) = (u.floor(), v.floor());
+                let (fu, fv) = (u - i, v - j);
+                let (i, j) = (i as i64, j as i64);
+                (1.0 - fu) * ((1.0 - fv) * at(i, j) + fv * at(i, j + 1))
+                    + fu * ((1.0 - fv) * at(i + 1, j) + fv * at(i + 1, j + 1))
+            })
+            .collect()
+    }
+
     /// true when cell `k` touches the grid's border.
     pub fn on_border(&self, k: usize) -> bool {
         let (i, j) = (k / self.ny, k % self.ny);

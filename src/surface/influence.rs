@@ -19,6 +19,7 @@ use super::radial::{cell_quadrature, RadialTable};
 use super::response::{Component, SurfaceBody, SurfacePair};
 
 /// the layered remainder of one coated body: radial tables and the body's weight in the pair.
+#[derive(Debug, Clone)]
 struct Remainder {
     thickness: f64,
     weight: f64,
@@ -61,40 +62,69 @@ impl Remainder {
     }
 }
 
-/// the coefficients $(c_{zz}, c_{xx}, c_{yy}, c_{xy})$ of `pair` on `grid` for the lag
-/// $(l_x, l_y) \ge 0$, as a quadrant array (row-major, $n_y$ lags per row).
-fn quadrant(pair: &SurfacePair, grid: &Grid) -> Vec<[f64; 4]> {
-    let h = grid.h;
-    let r_max = (grid.nx as f64 * h).hypot(grid.ny as f64 * h) + h;
-    let [a, b] = pair.bodies();
-    let identical = pair.is_identical();
-    let mut homogeneous: Vec<(f64, f64, f64)> = Vec::new();
-    let mut remainders = Vec::new();
-    let bodies: Vec<(&SurfaceBody, f64)> = if identical {
-        vec![(a, 2.0)]
-    } else {
-        vec![(a, 1.0), (b, 1.0)]
-    };
-    for (body, weight) in bodies {
-        if let Some((mu, nu)) = body.surface_material() {
-            homogeneous.push((mu, nu, weight));
+/// the parts of a pair's coefficients that do not depend on the grid: the homogeneous
+/// half-spaces of the surface materials and the tabulated layered remainders, for grids up to
+/// a largest distance. Built once, they serve a whole refinement sequence.
+#[derive(Debug, Clone)]
+pub struct PairTables {
+    homogeneous: Vec<(f64, f64, f64)>,
+    remainders: Vec<Remainder>,
+    r_max: f64,
+}
+
+impl PairTables {
+    /// the tables of `pair` for distances up to `r_max`.
+    pub fn new(pair: &SurfacePair, r_max: f64) -> Self {
+        let [a, b] = pair.bodies();
+        let bodies: Vec<(&SurfaceBody, f64)> = if pair.is_identical() {
+            vec![(a, 2.0)]
+        } else {
+            vec![(a, 1.0), (b, 1.0)]
+        };
+        let mut homogeneous = Vec::new();
+        let mut remainders = Vec::new();
+        for (body, weight) in bodies {
+            if let Some((mu, nu)) = body.surface_material() {
+                homogeneous.push((mu, nu, weight));
+            }
+            if let Some(r) = Remainder::of(body, weight, r_max) {
+                remainders.push(r);
+            }
         }
-        if let Some(r) = Remainder::of(body, weight, r_max) {
-            remainders.push(r);
+        PairTables {
+            homogeneous,
+            remainders,
+            r_max,
         }
     }
+
+    /// the largest distance tabulated.
+    pub fn r_max(&self) -> f64 {
+        self.r_max
+    }
+}
+
+/// the largest distance between two cell centres of `grid`, plus a cell.
+fn grid_extent(grid: &Grid) -> f64 {
+    (grid.nx as f64 * grid.h).hypot(grid.ny as f64 * grid.h) + grid.h
+}
+
+/// the coefficients $(c_{zz}, c_{xx}, c_{yy}, c_{xy})$ of the tables on `grid` for the lag
+/// $(l_x, l_y) \ge 0$, as a quadrant array (row-major, $n_y$ lags per row).
+fn quadrant(tables: &PairTables, grid: &Grid) -> Vec<[f64; 4]> {
+    let h = grid.h;
     let mut out = Vec::with_capacity(grid.nx * grid.ny);
     for i in 0..grid.nx {
         for j in 0..grid.ny {
             let (x, y) = (i as f64 * h, j as f64 * h);
             let mut c = [0.0; 4];
-            for &(mu, nu, w) in &homogeneous {
+            for &(mu, nu, w) in &tables.homogeneous {
                 let v = homogeneous_cell(mu, nu, x, y, h);
                 for k in 0..4 {
                     c[k] += w * v[k];
                 }
             }
-            for r in &remainders {
+            for r in &tables.remainders {
                 let v = r.cell(x, y, h);
                 for k in 0..4 {
                     c[k] += v[k];
@@ -130,9 +160,22 @@ pub struct InfluenceCoefficients {
 impl InfluenceCoefficients {
     /// computes the coefficients of `pair` for every lag of `grid`.
     pub fn new(pair: &SurfacePair, grid: &Grid) -> Self {
+        let tables = PairTables::new(pair, grid_extent(grid));
         InfluenceCoefficients {
             grid: *grid,
-            quadrant: quadrant(pair, grid),
+            quadrant: quadrant(&tables, grid),
+        }
+    }
+
+    /// the coefficients from prebuilt tables (which must reach the grid's extent: a shorter
+    /// table is rebuilt).
+    pub fn from_tables(tables: &PairTables, pair: &SurfacePair, grid: &Grid) -> Self {
+        if tables.r_max < grid_extent(grid) {
+            return Self::new(pair, grid);
+        }
+        InfluenceCoefficients {
+            grid: *grid,
+            quadrant: quadrant(tables, grid),
         }
     }
 
@@ -203,6 +246,8 @@ pub struct TangentialOperator {
     work_x: Vec<Complex<f64>>,
     work_y: Vec<Complex<f64>>,
     self_coefficient: f64,
+    /// the inverse symbol $[s_{xx}, s_{xy}, s_{yy}]$ per frequency, built on first use.
+    inverse: Vec<[f64; 3]>,
 }
 
 impl std::fmt::Debug for TangentialOperator {
@@ -233,6 +278,7 @@ impl TangentialOperator {
             work_x: vec![Complex::new(0.0, 0.0); n],
             work_y: vec![Complex::new(0.0, 0.0); n],
             self_coefficient: q[0][1],
+            inverse: Vec::new(),
         }
     }
 
@@ -252,6 +298,45 @@ impl TangentialOperator {
     /// the self-influence $c_{xx}(0, 0)$.
     pub fn self_coefficient(&self) -> f64 {
         self.self_coefficient
+    }
+
+    /// $z = \mathcal C^{-1}r$ with $\mathcal C$ the padded circulant (the preconditioner of
+    /// [`super::pcg`]): each frequency's $2\times2$ symbol inverted, eigenvalues raised to at
+    /// least $0.05\,c_{\rm self}$ (the truncated kernel's circulant has a few slightly negative
+    /// eigenvalues at high frequencies, about $-10^{-2}c_{\rm self}$; the mean eigenvalue is
+    /// $c_{\rm self}$).
+    pub fn apply_inverse(&mut self, rx: &[f64], ry: &[f64], zx: &mut [f64], zy: &mut [f64]) {
+        if self.inverse.is_empty() {
+            let floor = 0.05 * self.self_coefficient;
+            self.inverse = (0..self.xx.len())
+                .map(|k| {
+                    let (a, b, c) = (self.xx[k].re, self.xy[k].re, self.yy[k].re);
+                    let mean = 0.5 * (a + c);
+                    let rad = (0.25 * (a - c) * (a - c) + b * b).sqrt();
+                    let (l1, l2) = ((mean + rad).max(floor), (mean - rad).max(floor));
+                    // A = mean I + rad (v v^T - w w^T) with v, w the eigenvectors, so
+                    // A^{-1} = (1/l1 + 1/l2)/2 I + (1/l1 - 1/l2)/2 (A - mean I)/rad
+                    let (i1, i2) = (1.0 / l1, 1.0 / l2);
+                    let (p, m) = (0.5 * (i1 + i2), 0.5 * (i1 - i2));
+                    if rad > 0.0 {
+                        let w = m / rad;
+                        [p + w * (a - mean), w * b, p + w * (c - mean)]
+                    } else {
+                        [p, 0.0, p]
+                    }
+                })
+                .collect();
+        }
+        self.conv.forward(rx, &mut self.work_x);
+        self.conv.forward(ry, &mut self.work_y);
+        for k in 0..self.work_x.len() {
+            let (a, b) = (self.work_x[k], self.work_y[k]);
+            let [sxx, sxy, syy] = self.inverse[k];
+            self.work_x[k] = a * sxx + b * sxy;
+            self.work_y[k] = a * sxy + b * syy;
+        }
+        self.conv.inverse(&mut self.work_x, zx);
+        self.conv.inverse(&mut self.work_y, zy);
     }
 
     /// an upper bound of the operator's largest eigenvalue: the largest eigenvalue of the

@@ -10,20 +10,29 @@
 //! | the layered remainder: radial Hankel transforms, tabulated | [`radial`] |
 //! | influence coefficients of a pair, DC-FFT operators | [`influence`], [`convolution`] |
 //! | frictionless normal contact (Polonsky-Keer) | [`normal`] |
+//! | conjugate gradients with the load as a constraint, the inverse-symbol preconditioner | [`pcg`] |
 //! | full stick (initial compliance) | [`stick`] |
-//! | partial slip, vector Coulomb law, one loading step | [`slip`], [`projection`] |
-//! | sub-cell edges of contact and stick zones | [`edges`] |
+//! | partial slip, vector Coulomb law, one loading step: semismooth Newton | [`slip`], [`active_set`], [`projection`] |
+//! | edges of contact and stick zones from projections | [`extent`] |
 //! | two spheres: one grid level, outputs in the paper's normalisation | [`sphere`] |
 //! | Richardson extrapolation and its estimate | [`refine`] |
+//! | the paper's coefficients on grid sequences: $C_1, C_2, C_3$, $C_x\mu_1a$ | [`coefficients`] |
+//! | the friction bound from the Nystrom pressure, cell averages | [`bound`] |
+//! | exact micro-slip of identical pairs on grid sequences | [`exact`] |
 //!
 //! derivations, accuracy and the solvers' convergence checks: `docs/surface.md`.
 
+pub mod active_set;
+pub mod bound;
 pub mod closed_form;
+pub mod coefficients;
 pub mod convolution;
-pub mod edges;
+pub mod exact;
+pub mod extent;
 pub mod grid;
 pub mod influence;
 pub mod normal;
+pub mod pcg;
 pub mod projection;
 pub mod radial;
 pub mod refine;
@@ -34,5 +43,5 @@ pub mod stick;
 
 pub use convolution::FftPlanner;
 pub use grid::Grid;
-pub use influence::{InfluenceCoefficients, NormalOperator, TangentialOperator};
+pub use influence::{InfluenceCoefficients, NormalOperator, PairTables, TangentialOperator};
 pub use response::{Component, CouplingTreatment, Layering, SurfaceBody, SurfacePair};

@@ -144,7 +144,8 @@ pub fn hankel_direct(
 /// the integrals over a square cell (side $h$, centre $(x, y)$ from the field point) of the
 /// `N` functions `f(u, v)`, by a 4 x 4 Gauss rule on $s \times s$ sub-cells with $s$ chosen so
 /// that a sub-cell is at most half the local length scale $\max(d, \ell/2)$ ($d$ the distance
-/// from the field point to the cell, $\ell$ the kernel's own scale, the layer thickness).
+/// from the field point to the cell, $\ell$ the kernel's own scale, the layer thickness); a
+/// 3 x 3 rule beyond eight cells and four thicknesses.
 pub fn cell_quadrature<const N: usize>(
     x: f64,
     y: f64,
@@ -156,7 +157,10 @@ pub fn cell_quadrature<const N: usize>(
     let dy = (y.abs() - 0.5 * h).max(0.0);
     let d = dx.hypot(dy).max(0.5 * scale);
     let s = ((2.0 * h / d).ceil() as usize).clamp(1, 256);
-    let (g, w) = gauss_legendre(4);
+    // beyond eight cells and four thicknesses the remainder is smooth on the scale d: a 3 x 3
+    // rule (relative error about (h/2d)^6/2e3, below 1e-10 there)
+    let far = dx.hypot(dy) > 8.0 * h && dx.hypot(dy) > 4.0 * scale;
+    let (g, w) = gauss_legendre(if far { 3 } else { 4 });
     let sub = h / s as f64;
     let mut sum = [0.0; N];
     for a in 0..s {

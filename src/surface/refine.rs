@@ -77,3 +77,94 @@ pub fn grid_sequence(n_min: usize, n_max: usize) -> Vec<usize> {
     }
     out
 }
+
+/// $v_0$ and the RMS residual of the least-squares fit $v = v_0 + c\,h^p$ to the points.
+fn line_fit(h: &[f64], v: &[f64], order: f64) -> (f64, f64) {
+    let n = h.len() as f64;
+    let x: Vec<f64> = h.iter().map(|h| h.powf(order)).collect();
+    let (sx, sv) = (x.iter().sum::<f64>() / n, v.iter().sum::<f64>() / n);
+    let (mut sxx, mut sxv) = (0.0, 0.0);
+    for (xi, vi) in x.iter().zip(v) {
+        sxx += (xi - sx) * (xi - sx);
+        sxv += (xi - sx) * (vi - sv);
+    }
+    let c = if sxx > 0.0 { sxv / sxx } else { 0.0 };
+    let v0 = sv - c * sx;
+    let rr: f64 = x
+        .iter()
+        .zip(v)
+        .map(|(xi, vi)| (v0 + c * xi - vi).powi(2))
+        .sum();
+    (v0, (rr / n).sqrt())
+}
+
+/// extrapolation by least squares over a window of grids, for outputs whose convergence
+/// carries the noise of a staircase free boundary (stick-zone and contact-edge quantities).
+///
+/// the value is $v_0$ of the fit $v = v_0 + c\,h^p$ over the last `window` grids (at most as
+/// many as there are, at least two); the estimate is the largest of its change when the window
+/// moves one grid coarser, its change when the order is $p \pm \tfrac12$, twice the fit's RMS
+/// residual (the noise, which a two-point extrapolation would amplify), and `floor`. With two
+/// grids only, the value is the two-grid Richardson value and the estimate its change from the
+/// finest grid's value.
+pub fn fit_extrapolate(h: &[f64], values: &[f64], order: f64, window: usize, floor: f64) -> Result<Extrapolated> {
+    let m = h.len();
+    if m < 2 || values.len() != m {
+        return Err(Error::invalid(
+            "grids",
+            m,
+            "at least two grids, one value each",
+        ));
+    }
+    if h.windows(2)
+        .any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Less))
+        || values.iter().any(|v| !v.is_finite())
+    {
+        return Err(Error::invalid(
+            "grids",
+            format!("{h:?}"),
+            "strictly decreasing cell sizes with finite values",
+        ));
+    }
+    let w = window.clamp(2, m);
+    let last = |k: usize| (&h[k - w..k], &values[k - w..k]);
+    let (hl, vl) = last(m);
+    let (value, noise) = line_fit(hl, vl, order);
+    let mut estimate = floor.max(2.0 * noise * (w as f64 / (w as f64 - 1.5).max(0.5)).sqrt());
+    if m > w {
+        let (hp, vp) = last(m - 1);
+        estimate = estimate.max((value - line_fit(hp, vp, order).0).abs());
+    } else {
+        estimate = estimate.max((value - values[m - 1]).abs());
+    }
+    for p in [order - 0.5, order + 0.5] {
+        estimate = estimate.max((value - line_fit(hl, vl, p).0).abs());
+    }
+    Ok(Extrapolated {
+        value,
+        estimate,
+        finest: values[m - 1],
+    })
+}
+
+/// the finest grid's value of an output whose convergence is dominated by the staircase
+/// noise of a free boundary (stick-zone extents, the centre shear), with the estimate the
+/// larger of its last two changes between grids (and `floor`): an extrapolation would amplify
+/// the noise. At least three grids.
+pub fn finest_with_scatter(values: &[f64], floor: f64) -> Result<Extrapolated> {
+    let m = values.len();
+    if m < 3 || values.iter().any(|v| !v.is_finite()) {
+        return Err(Error::invalid(
+            "grids",
+            m,
+            "at least three grids with finite values",
+        ));
+    }
+    let d1 = (values[m - 1] - values[m - 2]).abs();
+    let d2 = (values[m - 2] - values[m - 3]).abs();
+    Ok(Extrapolated {
+        value: values[m - 1],
+        estimate: d1.max(d2).max(floor),
+        finest: values[m - 1],
+    })
+}

@@ -13,23 +13,19 @@
 //! (`docs/surface.md`). From rest $q^0 = 0$ and the shift $\delta = \Delta\delta$.
 //!
 //! # the iteration
-//! accelerated projected gradients (FISTA, Beck & Teboulle 2009, with O'Donoghue & Candes'
-//! adaptive restart): a gradient step of length $1/L$ from the extrapolated point, then the
-//! exact Euclidean projection onto the friction-and-load set ([`super::projection`]), whose
-//! load multiplier $t$ gives the shift $\Delta\delta = Lt$ at the fixed point. $L$ bounds the
-//! operator's largest eigenvalue (the padded circulant's symbols). The start is the previous
-//! traction plus the full-stick increment of the load change ([`super::stick`]), projected.
-//! Convex problem, convergent method: the returned solution has passed the check that the
-//! natural residual $L\,|y - \Pi(y - \nabla/L)|$ (RMS over the contact cells) is below the
+//! the semismooth Newton (primal-dual active-set) iteration of [`super::active_set`], each
+//! step a preconditioned conjugate-gradient solve: about 4-11 steps and 30-110 operator
+//! products whatever the grid (`benches/surface.rs`). It replaced accelerated projected
+//! gradients (FISTA), which needed 250-5200 iterations on 255 x 255 cells. The returned
+//! solution has passed the check that the natural residual (RMS over the contact) is below the
 //! tolerance times $|\Delta\delta|$; [`KktReport`] gives the pointwise view of Coulomb's law.
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 
+use super::active_set::solve_slip_newton;
 use super::grid::Grid;
 use super::influence::TangentialOperator;
 use super::normal::IterationControls;
-use super::projection::project;
-use super::stick::solve_full_stick;
 
 /// a converged partial-slip step.
 #[derive(Debug, Clone)]
@@ -46,9 +42,9 @@ pub struct SlipContact {
     pub slip_y: Vec<f64>,
     /// true for stick cells ($|q| < fp$) of the contact.
     pub stick: Vec<bool>,
-    /// iterations used.
+    /// operator products used.
     pub iterations: usize,
-    /// the relative reduced-gradient residual reached.
+    /// the relative natural residual reached.
     pub residual: f64,
 }
 
@@ -139,11 +135,9 @@ pub fn kkt_report(s: &SlipContact, bound: &[f64], previous_shift: (f64, f64)) ->
     r
 }
 
-/// the fraction of the bound below which a cell counts as stick.
-const STICK_MARGIN: f64 = 1.0 - 1e-12;
-
 /// solves one loading step from `previous` to the tangential force `load` with the friction
-/// bound `bound` ($fp_i$ per cell; 0 outside the contact).
+/// bound `bound` ($fp_i$ per cell; 0 outside the contact), from the full-stick traction of the
+/// load change ([`super::active_set::solve_slip_newton`] without a warm start).
 pub fn solve_slip_step(
     operator: &mut TangentialOperator,
     grid: &Grid,
@@ -152,131 +146,5 @@ pub fn solve_slip_step(
     previous: &TractionState,
     controls: &IterationControls,
 ) -> Result<SlipContact> {
-    controls.check()?;
-    let n = grid.len();
-    if bound.len() != n || bound.iter().any(|g| !(g.is_finite() && *g >= 0.0)) {
-        return Err(Error::invalid(
-            "friction bound",
-            format!("{} values", bound.len()),
-            &format!("{n} finite values >= 0 (f p per cell)"),
-        ));
-    }
-    if previous.traction_x.len() != n || previous.traction_y.len() != n {
-        return Err(Error::invalid(
-            "previous state",
-            format!("{} cells", previous.traction_x.len()),
-            &format!("{n} cells"),
-        ));
-    }
-    if !(load.0.is_finite() && load.1.is_finite()) {
-        return Err(Error::invalid(
-            "tangential_load",
-            format!("({}, {})", load.0, load.1),
-            "a finite force",
-        ));
-    }
-    let area = grid.cell_area();
-    let target = (load.0 / area, load.1 / area);
-    // displacement of the previous traction: the step's objective is measured from it
-    let (mut bx, mut by) = (vec![0.0; n], vec![0.0; n]);
-    operator.apply(&previous.traction_x, &previous.traction_y, &mut bx, &mut by);
-    let lip = operator.eigenvalue_bound();
-    let (mut qx, mut qy) = (vec![0.0; n], vec![0.0; n]);
-    let contact: Vec<bool> = bound.iter().map(|&g| g > 0.0).collect();
-    // start: the previous traction plus the full-stick increment of the load change (the
-    // large-scale part of the answer, by conjugate gradients), projected onto the new
-    // friction-and-load set
-    let (mut sx, mut sy) = (previous.traction_x.clone(), previous.traction_y.clone());
-    let before = (
-        area * previous.traction_x.iter().sum::<f64>(),
-        area * previous.traction_y.iter().sum::<f64>(),
-    );
-    let increment = (load.0 - before.0, load.1 - before.1);
-    if increment.0.hypot(increment.1) > 0.0 {
-        let rough = IterationControls {
-            tolerance: 1e-6,
-            max_iterations: 400,
-        };
-        if let Ok(st) = solve_full_stick(operator, grid, &contact, increment, &rough) {
-            for i in 0..n {
-                sx[i] += st.traction_x[i];
-                sy[i] += st.traction_y[i];
-            }
-        }
-    }
-    let mut t = project(&sx, &sy, bound, target, (0.0, 0.0), &mut qx, &mut qy)?;
-    let cells = contact.iter().filter(|&&c| c).count().max(1);
-    let (mut yx, mut yy) = (qx.clone(), qy.clone());
-    let (mut ux, mut uy) = (vec![0.0; n], vec![0.0; n]);
-    let (mut zx, mut zy) = (vec![0.0; n], vec![0.0; n]);
-    let (mut px, mut py) = (vec![0.0; n], vec![0.0; n]);
-    let mut momentum = 1.0f64;
-    let mut residual = f64::INFINITY;
-    let mut shift = (0.0, 0.0);
-    for it in 0..=controls.max_iterations {
-        // a gradient step from the extrapolated point y, projected (FISTA)
-        operator.apply(&yx, &yy, &mut ux, &mut uy);
-        for i in 0..n {
-            zx[i] = yx[i] - (ux[i] - bx[i]) / lip;
-            zy[i] = yy[i] - (uy[i] - by[i]) / lip;
-        }
-        px.copy_from_slice(&qx);
-        py.copy_from_slice(&qy);
-        t = project(&zx, &zy, bound, target, t, &mut qx, &mut qy)?;
-        // natural residual at y: |y - P(y - grad/L)| L, relative to the shift L t
-        shift = (lip * t.0, lip * t.1);
-        let scale = shift.0.hypot(shift.1).max(f64::MIN_POSITIVE);
-        let mut rr = 0.0;
-        let mut restart = 0.0;
-        for i in 0..n {
-            let (ex, ey) = (yx[i] - qx[i], yy[i] - qy[i]);
-            rr += ex * ex + ey * ey;
-            restart += ex * (qx[i] - px[i]) + ey * (qy[i] - py[i]);
-        }
-        residual = lip * (rr / cells as f64).sqrt() / scale;
-        if residual < controls.tolerance {
-            // y is the fixed point to the tolerance: report q = P(y - grad/L) with the slip
-            // of y's displacement (the same to the tolerance)
-            let (mut slip_x, mut slip_y) = (vec![0.0; n], vec![0.0; n]);
-            let mut stick = vec![false; n];
-            for i in 0..n {
-                if contact[i] {
-                    slip_x[i] = shift.0 - (ux[i] - bx[i]);
-                    slip_y[i] = shift.1 - (uy[i] - by[i]);
-                    stick[i] = qx[i].hypot(qy[i]) < STICK_MARGIN * bound[i];
-                }
-            }
-            return Ok(SlipContact {
-                traction_x: qx,
-                traction_y: qy,
-                shift: (previous.shift.0 + shift.0, previous.shift.1 + shift.1),
-                slip_x,
-                slip_y,
-                stick,
-                iterations: it,
-                residual,
-            });
-        }
-        // adaptive restart (O'Donoghue & Candes 2015) when the step opposes the momentum
-        if restart > 0.0 {
-            momentum = 1.0;
-        }
-        let next = 0.5 * (1.0 + (1.0 + 4.0 * momentum * momentum).sqrt());
-        let w = (momentum - 1.0) / next;
-        momentum = next;
-        for i in 0..n {
-            yx[i] = qx[i] + w * (qx[i] - px[i]);
-            yy[i] = qy[i] + w * (qy[i] - py[i]);
-        }
-    }
-    Err(Error::not_converged(
-        "partial-slip step",
-        format!(
-            "reduced-gradient residual {residual:.2e} (relative to the shift {:.3e}) above \
-             {:.1e} after {} iterations; raise max_iterations or the tolerance",
-            shift.0.hypot(shift.1),
-            controls.tolerance,
-            controls.max_iterations
-        ),
-    ))
+    solve_slip_newton(operator, grid, bound, load, previous, None, controls).map(|(s, _)| s)
 }

@@ -4,19 +4,21 @@
 //! the undeformed gap is $r^2/(2R)$, $R$ the effective radius of the pair; the load $P_z$, the
 //! friction coefficient $f$ and the tangential load $P_x = \ell\,fP_z$ (along $x$, $\ell$ the
 //! load ratio). The outputs use the first body's surface material $(\mu_1, \nu_1)$ and the
-//! contact radius $a$ fitted to the pressure ([`super::edges`]):
+//! contact radius $a$ fitted to the pressure's projections ([`super::extent`]):
 //! * $C_1 = \delta R/a^2$, $C_2 = \frac{\pi a^3\mu_1}{2(1-\nu_1)P_zR}$, $C_3 = p_{\max}\pi a^2/P_z$
 //!   (Tables 1-2);
 //! * $C_x\mu_1a = \delta_x\mu_1a/P_x$ under full stick, $\delta_x$ the relative shift of the two
 //!   bodies (Table 3);
-//! * under partial slip: $\sqrt{A_{\text{stick}}/\pi}/a$ and the stick zone's extent along $x$
-//!   over that along $y$ (both from the fitted zero of the traction deficit $fp - |q|$),
+//! * under partial slip: $\sqrt{c_xc_y}/a$ and the stick zone's extent along $x$ over that
+//!   along $y$ (the zeros of the projections of the traction deficit $fp - |q|$ on the stick
+//!   zone around the centre),
 //!   $\Delta\mu_1a/P_x$ with $\Delta = \delta_x/2$ one body's displacement (identical pairs),
 //!   and the centre symmetric shear $-q_x(0)/(P_x/\pi a^2)$ (Tables 4-6).
 
 use crate::error::{Error, Result};
 
-use super::edges::fit_edge;
+use super::exact::connected_from;
+use super::extent::extents;
 use super::grid::Grid;
 use super::influence::{InfluenceCoefficients, NormalOperator, TangentialOperator};
 use super::normal::{solve_normal_contact, IterationControls, NormalContact};
@@ -77,7 +79,7 @@ pub struct LevelOutputs {
 pub struct SlipOutputs {
     /// $P_x/(fP_z)$.
     pub load_ratio: f64,
-    /// $\sqrt{A_{\text{stick}}/\pi}/a$, fitted.
+    /// $\sqrt{c_xc_y}/a$ from the deficit's projections.
     pub stick_ratio: f64,
     /// the same from the count of stick cells (quantised; for comparison).
     pub stick_ratio_cells: f64,
@@ -207,9 +209,8 @@ impl SphereContact {
                 "a domain larger than the contact (the pressure reaches the border)",
             ));
         }
-        let centres: Vec<(f64, f64)> = grid.centres().collect();
         let area = grid.cell_area();
-        let a = contact_radius(&centres, &normal.pressure, area)?;
+        let a = contact_radius(&grid, &normal.pressure)?;
         let (mu, nu) = self.pair.reference_material();
         let p = self.normal_load;
         let pmax = normal.pressure.iter().cloned().fold(0.0, f64::max);
@@ -262,9 +263,11 @@ impl SphereContact {
                 controls,
             )?;
             let kkt = kkt_report(&sl, &bound, (0.0, 0.0));
+            let centre = (cells / 2) * cells + cells / 2;
+            let zone = connected_from(&sl.stick, cells, cells, centre);
             let deficit: Vec<f64> = (0..grid.len())
                 .map(|k| {
-                    if sl.stick[k] {
+                    if zone[k] {
                         (bound[k] - sl.traction_x[k].hypot(sl.traction_y[k])).max(0.0)
                     } else {
                         0.0
@@ -273,12 +276,13 @@ impl SphereContact {
                 .collect();
             let stick_cells = sl.stick.iter().filter(|&&s| s).count();
             let cells_radius = (stick_cells as f64 * area / pi).sqrt();
-            let fit = fit_stick(&centres, &deficit, area);
-            let (stick_radius, aspect) = match fit {
-                Some(f) => ((f.area / pi).sqrt(), f.extent_x / f.extent_y),
-                None => (cells_radius, f64::NAN),
-            };
-            let centre = (cells / 2) * cells + cells / 2;
+            let e = extents(&deficit, cells, cells, grid.h).ok_or_else(|| {
+                Error::not_converged(
+                    "stick zone",
+                    format!("no stick zone to measure on {cells} cells (stick cells {stick_cells})"),
+                )
+            })?;
+            let (stick_radius, aspect) = ((e.x * e.y).sqrt(), e.x / e.y);
             out.slip = Some(SlipOutputs {
                 load_ratio: ratio,
                 stick_ratio: stick_radius / a,
@@ -295,36 +299,17 @@ impl SphereContact {
     }
 }
 
-/// $a$ from the pressure: the zero of $p^2$ fitted in the band $[a - 12h, a - 3h]$, degree 2
-/// in $(x^2, y^2)$ (then degree 1 on $[a - 6h, a - h]$, then the cell count). Measured
-/// accuracy (`tests/surface_normal.rs`): $10^{-4}$ where the pressure is smooth on the band's
-/// scale (a/H up to 2 at 255 cells), $4\cdot10^{-3}$ at a/H = 5 (the pressure's edge zone is
-/// $H$ wide, a band of a few cells must lie well inside it).
-pub fn contact_radius(centres: &[(f64, f64)], pressure: &[f64], cell_area: f64) -> Result<f64> {
+/// $a$ from the pressure's projections ([`super::extent::extents`], the mean of the two
+/// axes; the cell count's radius when a projection has no usable zero). Measured accuracy
+/// against the Nystrom radius: $2\cdot10^{-5}$ at 255 cells and beyond for Hertz and for
+/// Table 1 at a/H = 2 and 5 (`tests/surface_normal.rs`).
+pub fn contact_radius(grid: &Grid, pressure: &[f64]) -> Result<f64> {
     let positive = pressure.iter().filter(|&&v| v > 0.0).count();
     if positive == 0 {
         return Err(Error::not_converged("contact radius", "no cell in contact"));
     }
-    let a0 = (positive as f64 * cell_area / std::f64::consts::PI).sqrt();
-    let h = cell_area.sqrt();
-    for (band, skip, degree) in [(12.0, 3.0, 2), (6.0, 1.0, 1)] {
-        if let Some(f) = fit_edge(centres, pressure, cell_area, band * h, skip, degree) {
-            return Ok((f.area / std::f64::consts::PI).sqrt());
-        }
+    match extents(pressure, grid.nx, grid.ny, grid.h) {
+        Some(e) => Ok(0.5 * (e.x + e.y)),
+        None => Ok((positive as f64 * grid.cell_area() / std::f64::consts::PI).sqrt()),
     }
-    Ok(a0)
-}
-
-/// the stick zone from the deficit $fp - |q|$: its square fitted in the band
-/// $[0.5c, c - 2h]$, degree 2 (then 1).
-fn fit_stick(
-    centres: &[(f64, f64)],
-    deficit: &[f64],
-    cell_area: f64,
-) -> Option<super::edges::EdgeFit> {
-    let positive = deficit.iter().filter(|&&v| v > 0.0).count();
-    let c0 = (positive as f64 * cell_area / std::f64::consts::PI).sqrt();
-    [2, 1]
-        .iter()
-        .find_map(|&d| fit_edge(centres, deficit, cell_area, 0.5 * c0, 2.0, d))
 }

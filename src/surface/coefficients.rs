@@ -1,0 +1,1 @@
+//! the paper's coefficients on grid sequences.
