@@ -16,7 +16,9 @@
 //! | quadrature rules | [`quadrature`] | exact polynomial integrals |
 //! | Fredholm solver (Nystrom) | [`fredholm`] | closed-form limits, refinement |
 //! | normal contact: $C_1, C_2, C_3$, pressure, interface stresses | [`normal`] | [`limits`] (Hertz, thin layer), Huber's stresses |
+//! | thin coatings, $a/H$ to $10^4$: panels, FFT block-Toeplitz, Krylov | [`thin`] | the dense solvers on the overlap, thin-layer limits |
 //! | closed-form limits | [`limits`] | |
+//! | fretting: load histories, hysteresis loops, energy per cycle | [`fretting`] | [`limits::mindlin_deresiewicz`], [`fretting::surface`] |
 //! | paper's printed values, table diffs | [`reference`], [`report`] | |
 //!
 //! normalisations follow the paper: $R$ is the effective radius of the pair (half the sphere
@@ -27,7 +29,9 @@ pub mod accuracy;
 pub mod app;
 pub mod error;
 pub mod extremum;
+pub mod fields;
 pub mod fredholm;
+pub mod fretting;
 pub mod kernels;
 pub mod limits;
 pub mod materials;
@@ -39,6 +43,7 @@ pub mod slip;
 pub mod solver;
 pub mod surface;
 pub mod tangential;
+pub mod thin;
 pub mod trace;
 pub mod transform;
 

@@ -154,12 +154,14 @@ pub struct SlipProblem {
     options: Accuracy,
 }
 
-struct Raw {
+pub(crate) struct Raw {
     /// the outputs of [`level_outputs`].
-    outputs: [f64; 4],
+    pub(crate) outputs: [f64; 4],
     /// $X_1$ at the stick-circle nodes and $f$ (for the shear profile).
-    x1: Vec<f64>,
-    f: f64,
+    pub(crate) x1: Vec<f64>,
+    pub(crate) f: f64,
+    /// $\Psi_1$ at the stick-circle nodes (zero for the soft approximation).
+    pub(crate) psi1: Vec<f64>,
 }
 
 impl SlipProblem {
@@ -218,6 +220,17 @@ impl SlipProblem {
 
     /// solves for the stick ratio $\gamma = c/a \in (0, 1)$.
     pub fn solve(&self, stick_ratio: f64, approximation: Approximation) -> Result<SlipSolution> {
+        self.solve_to(stick_ratio, approximation, self.options.tolerance)
+    }
+
+    /// [`Self::solve`] to the target `tolerance` instead of the problem's own (a sweep that
+    /// needs some stick ratios tighter or, near the rounding floor, looser than others).
+    pub fn solve_to(
+        &self,
+        stick_ratio: f64,
+        approximation: Approximation,
+        tolerance: f64,
+    ) -> Result<SlipSolution> {
         crate::trace::bump(|c| c.slip += 1);
         if !(stick_ratio.is_finite() && stick_ratio > 0.0 && stick_ratio < 1.0) {
             return Err(Error::invalid(
@@ -230,7 +243,7 @@ impl SlipProblem {
             "micro-slip solution",
             start_resolution(self.options.start_or(N_START), self.a_over_h, stick_ratio),
             self.options.max_or(N_MAX),
-            self.options.tolerance,
+            tolerance,
             rounding_floor(self.a_over_h, stick_ratio),
             |n| self.level(stick_ratio, approximation, n, 2 * n),
             |a: &mut Raw, b: &mut Raw| Ok(output_change(a.outputs, b.outputs, approximation)),
@@ -244,7 +257,13 @@ impl SlipProblem {
         ))
     }
 
-    fn level(&self, gamma: f64, approx: Approximation, n: usize, m: usize) -> Result<Raw> {
+    pub(crate) fn level(
+        &self,
+        gamma: f64,
+        approx: Approximation,
+        n: usize,
+        m: usize,
+    ) -> Result<Raw> {
         let nu = self.nu;
         let eps = nu / (2.0 - nu);
         let lam = self.a_over_h;
@@ -471,6 +490,7 @@ impl SlipProblem {
             outputs: level_outputs("micro-slip solution", px, pz, f, tau0, delta)?,
             x1: x1.to_vec(),
             f,
+            psi1: psi1.to_vec(),
         })
     }
 }
@@ -489,8 +509,9 @@ pub const STICK_RANGE: (f64, f64) = (1e-3, 1.0 - 1e-3);
 
 impl SlipProblem {
     /// load control: the stick ratio $c/a$ at which the tangential load is
-    /// `px_over_f_pz` $= P_x/(fP_z)$ (Brent's method, crate `roots`, on
-    /// [`STICK_RANGE`]; $P_x/(fP_z)$ falls monotonically from 1 to 0 as $c/a$ grows).
+    /// `px_over_f_pz` $= P_x/(fP_z)$ (Brent's method, crate `roots`, on a bracket inside
+    /// [`STICK_RANGE`] found from $c/a = 1/2$ outwards; $P_x/(fP_z)$ falls monotonically from 1
+    /// to 0 as $c/a$ grows). A failed solve is reported with its own message.
     pub fn stick_ratio_for_load(
         &self,
         px_over_f_pz: f64,
@@ -506,30 +527,96 @@ impl SlipProblem {
         if px_over_f_pz >= 1.0 {
             return Ok(LoadState::GrossSliding);
         }
+        // P_x/(fP_z) - target at c/a; a failed solve is kept to be reported as it is
+        let failure = std::cell::RefCell::new(None);
         let g = |c: f64| -> f64 {
-            self.solve(c, approximation)
-                .map(|s| s.px_over_f_pz - px_over_f_pz)
-                .unwrap_or(f64::NAN)
+            match self.solve(c, approximation) {
+                Ok(s) => s.px_over_f_pz - px_over_f_pz,
+                Err(e) => {
+                    failure.borrow_mut().get_or_insert(e);
+                    f64::NAN
+                }
+            }
         };
-        let (lo, hi) = STICK_RANGE;
-        let (glo, ghi) = (g(lo), g(hi));
-        if !(glo >= 0.0 && ghi <= 0.0) {
-            return Err(Error::not_converged(
+        let failed = |c: f64| -> Error {
+            let cause = failure
+                .borrow_mut()
+                .take()
+                .map_or_else(|| "a non-finite load".to_string(), |e| e.to_string());
+            Error::not_converged(
                 "load control",
-                format!(
-                    "P_x/(f P_z) = {px_over_f_pz} lies outside what stick ratios in [{lo}, {hi}] reach \
-                     ({:.6} .. {:.6})",
-                    ghi + px_over_f_pz,
-                    glo + px_over_f_pz
-                ),
-            ));
+                format!("the micro-slip solve at c/a = {c} failed ({cause})"),
+            )
+        };
+        // the bracket from the middle outwards: the load falls monotonically from 1 at
+        // c/a = 0 to 0 at c/a = 1, so the root lies above 1/2 when g(1/2) > 0, and below it
+        // otherwise, where c/a is halved until the load exceeds the target (only as far down as
+        // needed: small stick circles are where rounding grows, like (a/c) times the floor)
+        let (lo_end, hi_end) = STICK_RANGE;
+        let g_mid = g(0.5);
+        if g_mid.is_nan() {
+            return Err(failed(0.5));
         }
+        let (lo, hi) = if g_mid > 0.0 {
+            let g_hi = g(hi_end);
+            if g_hi.is_nan() {
+                return Err(failed(hi_end));
+            }
+            if g_hi > 0.0 {
+                return Err(Error::not_converged(
+                    "load control",
+                    format!(
+                        "P_x/(f P_z) = {px_over_f_pz} is below the load {:.6e} at which the stick \
+                         circle reaches c/a = {hi_end}: the contact is in full stick to that \
+                         accuracy (use the no-slip solution)",
+                        g_hi + px_over_f_pz
+                    ),
+                ));
+            }
+            (0.5, hi_end)
+        } else {
+            let mut c: f64 = 0.5;
+            loop {
+                let next = (0.5 * c).max(lo_end);
+                let v = g(next);
+                if v.is_nan() {
+                    return Err(failed(next));
+                }
+                if v >= 0.0 {
+                    break (next, c);
+                }
+                if next <= lo_end {
+                    return Err(Error::not_converged(
+                        "load control",
+                        format!(
+                            "P_x/(f P_z) = {px_over_f_pz} is above the load {:.8} of the smallest \
+                             resolvable stick circle c/a = {lo_end}: the contact is within \
+                             {:.1e} of gross sliding (report it as sliding, or lower the load)",
+                            v + px_over_f_pz,
+                            1.0 - px_over_f_pz
+                        ),
+                    ));
+                }
+                c = next;
+            }
+        };
         let mut conv = roots::SimpleConvergency {
             eps: 1e-12,
             max_iter: 100,
         };
-        let c = roots::find_root_brent(lo, hi, g, &mut conv)
-            .map_err(|e| Error::not_converged("load control", format!("{e:?}")))?;
+        let c = roots::find_root_brent(lo, hi, &g, &mut conv);
+        if let Some(e) = failure.borrow_mut().take() {
+            return Err(Error::not_converged(
+                "load control",
+                format!("a micro-slip solve inside the bracket [{lo}, {hi}] failed ({e})"),
+            ));
+        }
+        let c = c.map_err(|e| {
+            Error::not_converged(
+                "load control",
+                format!("Brent's method on c/a in [{lo}, {hi}] stopped: {e:?}"),
+            )
+        })?;
         Ok(LoadState::PartialSlip(self.solve(c, approximation)?))
     }
 }

@@ -9,30 +9,10 @@
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
-use super::{BetaRule, CosineTransform};
+use super::{far::WideTransform, BetaRule, CosineTransform};
 use crate::kernels::PairCompliance;
 
-/// which response function of a pair a transform is of.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Response {
-    /// $K$, normal load.
-    Normal,
-    /// $K_L$, in-plane tangential load.
-    Longitudinal,
-    /// $K_T$, antiplane tangential load.
-    Transverse,
-}
-
-impl Response {
-    /// the kernel of `pair` for this response.
-    pub fn kernel(self, pair: &PairCompliance, beta: f64) -> f64 {
-        match self {
-            Response::Normal => pair.normal(beta),
-            Response::Longitudinal => pair.longitudinal(beta),
-            Response::Transverse => pair.transverse(beta),
-        }
-    }
-}
+pub use crate::kernels::Response;
 
 /// what a transform is of: the response, the pair (bit for bit) and the $\beta$ rule.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
@@ -47,6 +27,7 @@ struct Key {
 #[derive(Debug, Default)]
 pub struct TransformCache {
     entries: Mutex<HashMap<Key, Arc<CosineTransform>>>,
+    wide: Mutex<HashMap<Key, Arc<WideTransform>>>,
 }
 
 impl TransformCache {
@@ -78,12 +59,38 @@ impl TransformCache {
         }
         let p = pair.clone();
         let t = Arc::new(CosineTransform::with_rule(
-            move |beta| response.kernel(&p, beta),
+            move |beta| p.response(response, beta),
             build_range(x_max),
             rule,
         ));
         self.lock().insert(key, t.clone());
         Some(t)
+    }
+
+    /// the wide-range transform ([`WideTransform`]: table to $X_0$, rotated contour beyond)
+    /// of `response` of `pair` covering $[0, x_{\max}]$, for the fast thin-coating solvers;
+    /// built for [`build_range`]`(x_max)` when none covers it. Fails when the contour check
+    /// fails (see [`WideTransform::new`]).
+    pub fn wide(
+        &self,
+        pair: &PairCompliance,
+        response: Response,
+        rule: BetaRule,
+        x_max: f64,
+    ) -> crate::Result<Arc<WideTransform>> {
+        let key = Key {
+            response,
+            pair: pair.key(),
+            rule: (rule.gauss_points, rule.panel_phase.to_bits()),
+        };
+        let lock = || self.wide.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(t) = lock().get(&key).filter(|t| t.x_max() >= x_max) {
+            return Ok(t.clone());
+        }
+        let kernel = crate::kernels::complex::PairKernel::new(pair, response);
+        let t = Arc::new(WideTransform::with_rule(&kernel, build_range(x_max), rule)?);
+        lock().insert(key, t.clone());
+        Ok(t)
     }
 
     /// how many transforms are held.

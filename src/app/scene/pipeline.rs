@@ -13,6 +13,7 @@ use crate::accuracy::Accuracy;
 use crate::error::{Error, Result};
 use crate::kernels::{ContactScales, Coupling, PairCompliance};
 use crate::limits::cattaneo_mindlin;
+use crate::thin::route::A_OVER_H_MAX;
 use crate::materials::CoatedHalfSpace;
 use crate::normal::Method;
 use crate::slip::{LoadState, SlipProblem, STICK_RANGE};
@@ -92,6 +93,7 @@ impl Scene {
                 plan.push(step("micro-slip (stick radius from the load)", &m));
             }
         }
+        plan.extend(super::fretting::plan(self, closed, kernel, uncoupled));
         if self.surface_stresses {
             plan.push(step("surface stresses", kernel));
         }
@@ -133,6 +135,16 @@ pub struct SceneResult {
     /// true when $P_x \ge fP_z$: the contact slides as a whole and no stick radius exists.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub gross_sliding: Option<bool>,
+    /// energy dissipated per cycle of the tangential load between $\pm$`tangential_amplitude`
+    /// (J), with `tangential_amplitude`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub energy_per_cycle: Option<f64>,
+    /// relative displacement $2\Delta^*$ at the peaks of the cycle (m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub displacement_amplitude: Option<f64>,
+    /// $dP_x/d(2\Delta)$ at each reversal of the cycle (N/m): the no-slip stiffness.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reversal_stiffness: Option<f64>,
     /// $|\beta|$, Dundurs' measure of the normal-tangential coupling at this contact size
     /// ([`crate::kernels::Coupling`]), which the tangential solution of a dissimilar pair
     /// neglects (0 for identical bodies); with a tangential load only.
@@ -167,8 +179,9 @@ pub struct Baseline {
     pub tangential_compliance: Option<f64>,
 }
 
-/// the uncoated pair's Hertz and Mindlin values.
-fn uncoated(scene: &Scene) -> Option<Baseline> {
+/// the pair without its coatings (each coated body replaced by its substrate); `None` when no
+/// body is coated or when that leaves two rigid bodies.
+pub(super) fn uncoated_pair(scene: &Scene) -> Option<crate::materials::Pair> {
     use crate::materials::{Body, BodyMaterial, Pair, Substrate};
     if !scene.is_coated() {
         return None;
@@ -184,7 +197,12 @@ fn uncoated(scene: &Scene) -> Option<Baseline> {
             m => m,
         },
     };
-    let pair = Pair::new(strip(&scene.pair.body1), strip(&scene.pair.body2)).ok()?;
+    Pair::new(strip(&scene.pair.body1), strip(&scene.pair.body2)).ok()
+}
+
+/// the uncoated pair's Hertz and Mindlin values.
+fn uncoated(scene: &Scene) -> Option<Baseline> {
+    let pair = uncoated_pair(scene)?;
     let (_, sc) = PairCompliance::of(&pair).ok()?;
     let a = (3.0 * sc.normal_compliance * scene.normal_load * sc.radius / 8.0).cbrt();
     Some(Baseline {
@@ -226,15 +244,148 @@ fn approximation_hint(scene: &Scene) -> Option<String> {
     }
 }
 
+/// the largest $a/H$ whose stress figures are drawn (their routes need the dense solution).
+pub const FIGURES_UP_TO: f64 = 200.0;
+
+/// refuses, before anything is solved, a coating so thin against the contact that even the
+/// smaller of the two Hertz bounds (all substrate, all coating) puts $a/H$ beyond
+/// [`A_OVER_H_MAX`], naming the thickness.
+fn check_thin_enough(scene: &Scene, scales: &ContactScales) -> Result<()> {
+    let Some(h) = scales.thickness else {
+        return Ok(());
+    };
+    let radius = |substrate: bool| {
+        let p = super::indent::stripped(&scene.pair, substrate)?;
+        let (_, s) = PairCompliance::of(&p).ok()?;
+        Some((3.0 * s.normal_compliance * scene.normal_load * s.radius / 8.0).cbrt())
+    };
+    let smallest = [radius(true), radius(false)]
+        .into_iter()
+        .flatten()
+        .fold(f64::INFINITY, f64::min);
+    let a_over_r = smallest / scales.radius;
+    if a_over_r > super::schema::LARGE_CONTACT && !scene.allow_large_contact {
+        return Err(Error::invalid(
+            "load.normal",
+            scene.normal_load,
+            &format!(
+                "a load whose contact stays small against the effective radius: even the stiffer \
+                 of the two Hertz bounds gives a/R = {a_over_r:.3e}, beyond the theory's {}",
+                super::schema::LARGE_CONTACT
+            ),
+        ));
+    }
+    let lam = smallest / h;
+    if lam.is_finite() && lam > A_OVER_H_MAX {
+        let field = match scene.schema {
+            super::Schema::IdenticalSpheres => "coating.thickness".to_string(),
+            super::Schema::Pair => {
+                let thinnest = scene
+                    .pair
+                    .bodies()
+                    .iter()
+                    .position(|b| b.material.thickness() == Some(h))
+                    .unwrap_or(0);
+                format!("body{}.coating.thickness", thinnest + 1)
+            }
+        };
+        return Err(Error::invalid(
+            &field,
+            h,
+            &format!(
+                "a coating thick enough that the contact is at most {A_OVER_H_MAX:e} thicknesses \
+                 wide (here a/H is at least {lam:.2e}); a coating this thin changes the contact by \
+                 about (H/a) ln(a/H) = {:.1e} only: the uncoated result is the answer to that \
+                 accuracy",
+                lam.ln() / lam
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// a refusal of $a/H$ met during load control, said in the scene's terms: the load (when the
+/// contact would also be too large for the theory) or the coating thickness.
+fn beyond_reach(e: Error, scene: &Scene, scales: &ContactScales) -> Error {
+    let lam = match &e {
+        Error::InvalidInput { field, value, .. } if field == "a_over_h" => value.parse::<f64>().ok(),
+        _ => None,
+    };
+    match (lam, scales.thickness) {
+        (Some(lam), Some(h)) => {
+            let a_over_r = lam * h / scales.radius;
+            if a_over_r > super::schema::LARGE_CONTACT {
+                Error::invalid(
+                    "load.normal",
+                    scene.normal_load,
+                    &format!(
+                        "a load whose contact stays small against the effective radius: on the way \
+                         to it the contact passed a/R = {a_over_r:.2} (a/H = {lam:.3e}), beyond the \
+                         theory's {}",
+                        super::schema::LARGE_CONTACT
+                    ),
+                )
+            } else {
+                Error::invalid(
+                    "coating thickness",
+                    h,
+                    &format!(
+                        "a coating thick enough that the contact is at most {A_OVER_H_MAX:e} \
+                         thicknesses wide (load control reached a/H = {lam:.3e})"
+                    ),
+                )
+            }
+        }
+        _ => e,
+    }
+}
+
+/// "rigid-substrate kernel" or "layered kernel", for the plan.
+fn kernel_name(pair: &PairCompliance) -> &'static str {
+    if pair.terms().iter().all(|t| t.layer.materials().is_rigid_substrate()) {
+        "rigid-substrate kernel"
+    } else {
+        "layered kernel"
+    }
+}
+
+/// the plan's note on Goodman's approximation for dissimilar pairs.
+fn uncoupled(pair: &PairCompliance) -> &'static str {
+    if pair.is_identical() {
+        ""
+    } else {
+        "; dissimilar bodies: uncoupled (Goodman) approximation"
+    }
+}
+
 /// solves a scene; stress figures (when asked for) go to `out_dir`, named after `stem`.
 pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneResult> {
     let plan = scene.plan()?;
     let (pair, scales) = PairCompliance::of(&scene.pair)?;
     let solver = Solver::new(Accuracy::with_tolerance(scene.tolerance));
     let pz = scene.normal_load;
+    check_thin_enough(scene, &scales)?;
+    let progress = crate::app::progress::Progress::start("normal contact: the contact radius from the load");
     let control = Controlled::new(&solver, scene.method, &pair, &scales);
-    let normal = control.at_load(pz, None)?;
+    let normal = control
+        .at_load(pz, None)
+        .map_err(|e| beyond_reach(e, scene, &scales))?;
     let a = normal.contact_radius;
+    // the theory's geometry, checked before anything else is solved
+    let a_over_r = a / scales.radius;
+    if a_over_r > super::schema::LARGE_CONTACT && !scene.allow_large_contact {
+        return Err(Error::invalid(
+            "load.normal",
+            scene.normal_load,
+            &format!(
+                "a load whose contact stays small against the effective radius: here a/R = \
+                 {a_over_r:.3}, beyond the small-strain theory's {} (set [solver] \
+                 allow_large_contact = true to accept the result anyway)",
+                super::schema::LARGE_CONTACT
+            ),
+        ));
+    }
+
     let (mu, nu) = (scales.shear_modulus, scales.poisson_ratio);
     let mut est = normal.error_estimate;
     let mut r = SceneResult {
@@ -247,6 +398,9 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
         stick_radius: None,
         tangential_displacement: None,
         gross_sliding: None,
+        energy_per_cycle: None,
+        displacement_amplitude: None,
+        reversal_stiffness: None,
         dundurs_beta: None,
         uncoated: uncoated(scene),
         error_estimate: 0.0,
@@ -254,18 +408,37 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
         files: vec![],
         warnings: vec![],
     };
-    let figures = scene.surface_stresses || scene.interface_stresses;
-    // the normal solution behind the figures: the layered one, or for closed-form pairs the
-    // general machinery (whose kernels vanish) at the Hertz radius
-    let figure_normal = match &normal.solution {
-        Some(s) => Some(s.clone()),
-        None if figures => {
-            let m = CoatedHalfSpace::homogeneous(nu)?;
-            let lam = scales.thickness.map_or(0.0, |h| a / h);
-            Some(solver.normal(m, lam, Method::Nystrom)?)
-        }
-        None => None,
+    // the plan names the solver that ran
+    r.plan[0].method = if pair.is_homogeneous() {
+        "hertz (closed form)".into()
+    } else {
+        format!("{}, {}", normal.route, kernel_name(&pair))
     };
+    let figures = scene.surface_stresses || scene.interface_stresses;
+    // the normal solution behind the figures (the stress routes need the dense solution's
+    // shape): the layered one, or for closed-form pairs the general machinery (whose kernels
+    // vanish) at the Hertz radius; beyond the dense solver's reach the figures are left out
+    let figure_normal = if !figures {
+        None
+    } else if pair.is_homogeneous() {
+        let m = CoatedHalfSpace::homogeneous(nu)?;
+        let lam = scales.thickness.map_or(0.0, |h| a / h);
+        Some(solver.normal(m, lam, Method::Nystrom)?)
+    } else {
+        let lam = r.a_over_h.unwrap_or(0.0);
+        if lam <= FIGURES_UP_TO {
+            Some(solver.normal(&pair, lam, scene.method)?)
+        } else {
+            r.warnings.push(format!(
+                "stress figures left out: their routes need the dense solution, which a/H = \
+                 {lam:.0} is beyond (they are drawn up to a/H = {FIGURES_UP_TO})"
+            ));
+            None
+        }
+    };
+    if scene.tangential_load.is_some() {
+        progress.stage("tangential loading: compliance and stick radius");
+    }
     let mut tangential: Option<TangentialSolution> = None;
     // the slip problem, stick ratio and friction coefficient of a partial-slip state
     let mut slip: Option<(SlipProblem, f64, f64)> = None;
@@ -311,10 +484,13 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
             }
         } else {
             let lam = r.a_over_h.unwrap_or(0.0);
-            let t = solver.tangential(&pair, lam, Method::Nystrom)?;
+            let (t, route) = solver.tangential_compliance(&pair, lam)?;
             est = est.max(t.error_estimate);
             let t_compliance = t.compliance / (mu * a);
             r.tangential_compliance = Some(t_compliance);
+            if let Some(step) = r.plan.get_mut(1) {
+                step.method = format!("{}, {}{}", route.name, kernel_name(&pair), uncoupled(&pair));
+            }
             if let Some(f) = scene.friction {
                 let ratio = px / (f * pz);
                 let problem = SlipProblem::new_with(
@@ -349,11 +525,16 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                     }
                 }
             }
-            tangential = Some(t);
+            if let Some(fig) = &figure_normal {
+                tangential = Some(solver.tangential(&fig.pair, fig.a_over_h, Method::Nystrom)?);
+            }
         }
     }
+    let cycles = super::fretting::run(scene, &solver, &pair, &scales, a, out_dir, stem, &mut r)?;
+    est = est.max(cycles);
     if let Some(fig) = &figure_normal {
-        r.files = stress_files(
+        progress.stage("stress figures");
+        r.files.extend(stress_files(
             scene,
             fig,
             a,
@@ -361,7 +542,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
             slip.as_ref(),
             out_dir,
             stem,
-        )?;
+        )?);
     }
     r.warnings.extend(approximation_hint(scene));
     finish(r, est, &scales)

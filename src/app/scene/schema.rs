@@ -55,6 +55,7 @@ struct FileLoad {
     tangential: Option<f64>,
     friction: Option<f64>,
     approximation: Option<Approximation>,
+    tangential_amplitude: Option<f64>,
 }
 
 #[derive(Debug, Deserialize, Default)]
@@ -62,6 +63,7 @@ struct FileLoad {
 struct FileOutput {
     interface_stresses: Option<bool>,
     surface_stresses: Option<bool>,
+    fretting_loop: Option<bool>,
 }
 
 #[derive(Debug, Deserialize, Default)]
@@ -69,6 +71,7 @@ struct FileOutput {
 struct FileSolver {
     method: Option<Method>,
     tolerance: Option<f64>,
+    allow_large_contact: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -116,7 +119,20 @@ pub struct Scene {
     pub method: Method,
     /// target relative accuracy (`[solver] tolerance`, default 1e-8).
     pub tolerance: f64,
+    /// accept a contact beyond [`LARGE_CONTACT`] of the effective radius (`[solver]
+    /// allow_large_contact = true`; a warning still says what it costs).
+    pub allow_large_contact: bool,
+    /// the amplitude $Q^*$ (N) of tangential load cycles between $\pm Q^*$ (fretting).
+    pub tangential_amplitude: Option<f64>,
+    /// draw the fretting loop.
+    pub fretting_loop: bool,
 }
+
+/// the largest contact radius over the effective radius a scene is solved for without
+/// `[solver] allow_large_contact = true`: beyond it the half-space kernels and the parabolic
+/// gap of the theory are off by several per cent (the gap's next term is $r^4/(8R^3)$, 2 %
+/// of the parabola's at $a/R = 0.3$); from 0.1 a warning says so.
+pub const LARGE_CONTACT: f64 = 0.3;
 
 /// the valid range of `[solver] tolerance`.
 pub const TOLERANCE_RANGE: (f64, f64) = (1e-13, 1e-3);
@@ -136,6 +152,29 @@ fn elastic(section: &str, e: Option<f64>, g: Option<f64>, nu: f64) -> Result<Ela
             "a finite number > 0 (Pa), or shear_modulus",
         )),
     }
+}
+
+/// a coating may be at most [`crate::materials::MU_RATIO_MAX`] times stiffer than its
+/// substrate; the refusal names the coating's modulus key as the scene spells it.
+fn check_ratio(section: &str, c: &FileCoating, coating: &Elastic, sub: Option<&Elastic>) -> Result<()> {
+    let Some(s) = sub else { return Ok(()) };
+    let ratio = coating.shear_modulus / s.shear_modulus;
+    let max = crate::materials::MU_RATIO_MAX;
+    if ratio <= max {
+        return Ok(());
+    }
+    let (key, value) = match (c.youngs_modulus, c.shear_modulus) {
+        (Some(e), _) => ("youngs_modulus", e),
+        (None, g) => ("shear_modulus", g.unwrap_or(coating.shear_modulus)),
+    };
+    Err(Error::invalid(
+        &format!("{section}.{key}"),
+        value,
+        &format!(
+            "a coating at most {max:e} times stiffer than its substrate (here {ratio:.2e}; a stiffer \
+             one is a plate on a foundation, which the solvers cannot resolve in bounded time)"
+        ),
+    ))
 }
 
 fn coating(section: &str, c: &FileCoating) -> Result<(Elastic, f64)> {
@@ -193,6 +232,7 @@ fn coated(
         (None, Some(s)) => BodyMaterial::Homogeneous(s),
         (Some(c), s) => {
             let (coating, thickness) = coating(&format!("{section}.coating"), c)?;
+            check_ratio(&format!("{section}.coating"), c, &coating, s.as_ref())?;
             if s.is_none() && thickness == 0.0 {
                 return Err(Error::invalid(
                     &format!("{section}.coating.thickness"),
@@ -210,9 +250,27 @@ fn coated(
     })
 }
 
+/// a coating must be thin against its sphere: a coated half-space is the model.
+fn check_coating_against_radius(name: &str, m: &BodyMaterial, radius: Option<f64>) -> Result<()> {
+    if let (BodyMaterial::Coated { thickness, .. }, Some(r)) = (m, radius) {
+        if *thickness >= r {
+            return Err(Error::invalid(
+                &format!("{name}.coating.thickness"),
+                thickness,
+                &format!(
+                    "a thickness below the body's radius ({r:e} m): a coating as thick as the \
+                     sphere is not a coated half-space"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn pair_body(name: &str, b: &FileBody) -> Result<Body> {
     let sub = material(name, b.rigid, b.youngs_modulus, b.shear_modulus, b.poisson_ratio)?;
     let m = coated(name, sub, b.coating.as_ref())?;
+    check_coating_against_radius(name, &m, b.radius)?;
     match (b.radius, b.flat.unwrap_or(false)) {
         (Some(_), true) => Err(Error::invalid(
             &format!("{name}.radius / {name}.flat"),
@@ -263,8 +321,11 @@ fn file_error(text: &str, e: toml::de::Error) -> Error {
     let place = line.map_or(String::new(), |l| format!(" (line {l})"));
     let hint = "a TOML scene: [bodies] sphere_radius, [coating], [substrate] (two identical \
                 coated spheres) or [body1], [body2] (any pair), then [load] normal, optional \
-                tangential, friction, approximation, and optional [output], [solver]";
+                tangential, friction, approximation, tangential_amplitude, and optional [output], [solver]";
     match field {
+        Some(f) if msg.contains("duplicate key") => {
+            Error::invalid(&f, format!("given twice{place}"), "each key once in its table")
+        }
         Some(f) if !msg.contains("missing field") && !msg.contains("unknown field") => {
             Error::invalid(&f, value, &format!("{msg}{place}"))
         }
@@ -300,6 +361,7 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
             let radius = check_positive("bodies.sphere_radius", bodies.sphere_radius, "m")?;
             let (coating, thickness) = coating("coating", &c)?;
             let sub = material("substrate", s.rigid, s.youngs_modulus, s.shear_modulus, s.poisson_ratio)?;
+            check_ratio("coating", &c, &coating, sub.as_ref())?;
             if sub.is_none() && thickness == 0.0 {
                 return Err(Error::invalid(
                     "coating.thickness",
@@ -308,6 +370,16 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
                 ));
             }
             let substrate = sub.map_or(Substrate::Rigid, Substrate::Elastic);
+            if thickness >= radius {
+                return Err(Error::invalid(
+                    "coating.thickness",
+                    thickness,
+                    &format!(
+                        "a thickness below the sphere radius ({radius:e} m): a coating as thick \
+                         as the sphere is not a coated half-space"
+                    ),
+                ));
+            }
             (
                 Pair::identical_coated_spheres(radius, coating, thickness, substrate)?,
                 Schema::IdenticalSpheres,
@@ -339,14 +411,17 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
         Some(v) => Some(check_positive("load.friction", v, "")?),
         None => None,
     };
-    if let (Some(fr), None) = (friction, tangential_load) {
+    if let (Some(fr), None, None) = (friction, tangential_load, f.load.tangential_amplitude) {
         return Err(Error::invalid(
             "load.friction",
             fr,
-            "a friction coefficient only together with load.tangential",
+            "a friction coefficient only together with load.tangential or load.tangential_amplitude",
         ));
     }
     let out = f.output.unwrap_or_default();
+    let fretting_loop = out.fretting_loop.unwrap_or(false);
+    let tangential_amplitude =
+        super::fretting::check(f.load.tangential_amplitude, friction, normal_load, fretting_loop)?;
     let solver = f.solver.unwrap_or_default();
     let tolerance = solver.tolerance.unwrap_or(1e-8);
     let (lo, hi) = TOLERANCE_RANGE;
@@ -368,6 +443,9 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
         surface_stresses: out.surface_stresses.unwrap_or(false),
         method: solver.method.unwrap_or(Method::Nystrom),
         tolerance,
+        allow_large_contact: solver.allow_large_contact.unwrap_or(false),
+        tangential_amplitude,
+        fretting_loop,
     })
 }
 
