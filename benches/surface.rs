@@ -1,21 +1,30 @@
-//! surface solver costs against grid size: influence coefficients, one normal solve, one
-//! full-stick solve, one partial-slip step (homogeneous and coated pairs), with the iteration
-//! counts printed once per size.
+//! surface solver costs against grid size: influence coefficients and one normal solve
+//! (Polonsky-Keer), one partial-slip solve (semismooth Newton under the Nystrom pressure, the
+//! route of the exact micro-slip) on 63..255 cells per side, and one exact micro-slip result
+//! refined to 1e-3; iteration counts printed once per size. Timings are recorded in
+//! `docs/surface.md`, never asserted.
 
 use std::hint::black_box;
 
 use coated_contact::materials::CoatedHalfSpace;
+use coated_contact::normal::solve_normal;
+use coated_contact::surface::exact::{Refinement, SlipGrids};
 use coated_contact::surface::normal::IterationControls;
 use coated_contact::surface::sphere::{Request, SphereContact};
 use coated_contact::surface::{FftPlanner, Grid, InfluenceCoefficients, SurfaceBody, SurfacePair};
+use coated_contact::Accuracy;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
-fn problem(coated: bool) -> SphereContact {
-    let m = if coated {
+fn materials(coated: bool) -> CoatedHalfSpace {
+    if coated {
         CoatedHalfSpace::new(2.0, 0.3, 0.28).unwrap()
     } else {
         CoatedHalfSpace::homogeneous(0.3).unwrap()
-    };
+    }
+}
+
+fn problem(coated: bool) -> SphereContact {
+    let m = materials(coated);
     let body = SurfaceBody::coated(1.0, if coated { 0.2 } else { 0.0 }, &m).unwrap();
     SphereContact::new(SurfacePair::identical(body).unwrap(), 1.0, 2.0).unwrap()
 }
@@ -32,6 +41,9 @@ fn bench(c: &mut Criterion) {
         let mut planner = FftPlanner::new();
         let l = p.half_width(&mut planner).unwrap();
         let tag = if coated { "coated" } else { "homogeneous" };
+        let lam = if coated { 5.0 } else { 0.0 };
+        let normal = solve_normal(materials(coated), lam, &Accuracy::default()).unwrap();
+        let mut grids = SlipGrids::new(&normal).unwrap();
         for n in [63usize, 127, 255] {
             let grid = Grid::centred(n, l).unwrap();
             group.bench_with_input(
@@ -39,16 +51,13 @@ fn bench(c: &mut Criterion) {
                 &n,
                 |b, _| b.iter(|| black_box(InfluenceCoefficients::new(&p.pair, &grid))),
             );
-            let request = Request {
-                stick: false,
-                load_ratio: Some(0.5),
-            };
             let (out, _) = p
-                .solve_level(n, l, &request, &controls, &mut planner)
+                .solve_level(n, l, &Request::default(), &controls, &mut planner)
                 .unwrap();
+            let (level, _) = grids.solve(n, 0.5, None).unwrap();
             println!(
-                "{tag} n = {n}: iterations normal {}, slip {} (load ratio 0.5)",
-                out.iterations.0, out.iterations.2
+                "{tag} n = {n}: normal iterations {}; partial slip (load ratio 0.5) Newton steps {}, operator products {}",
+                out.iterations.0, level.counts.steps, level.counts.products
             );
             group.bench_with_input(BenchmarkId::new(format!("normal/{tag}"), n), &n, |b, _| {
                 b.iter(|| {
@@ -58,19 +67,13 @@ fn bench(c: &mut Criterion) {
                     )
                 })
             });
-            group.bench_with_input(
-                BenchmarkId::new(format!("normal+slip/{tag}"), n),
-                &n,
-                |b, _| {
-                    b.iter(|| {
-                        black_box(
-                            p.solve_level(n, l, &request, &controls, &mut planner)
-                                .unwrap(),
-                        )
-                    })
-                },
-            );
+            group.bench_with_input(BenchmarkId::new(format!("partial_slip/{tag}"), n), &n, |b, _| {
+                b.iter(|| black_box(grids.solve(n, 0.5, None).unwrap()))
+            });
         }
+        group.bench_function(format!("exact_micro_slip_1e-3/{tag}"), |b| {
+            b.iter(|| black_box(grids.refine(0.6, &Refinement::default()).unwrap()))
+        });
     }
     group.finish();
 }

@@ -383,3 +383,126 @@ fn solve_prints_the_public_json_keys_and_refuses_a_bad_file() {
     assert_eq!(code, 2);
     assert!(err.contains("scene file"), "{err}");
 }
+
+fn coefficients_json(extra: &[&str]) -> serde_json::Value {
+    let mut args = vec!["coefficients"];
+    args.extend_from_slice(extra);
+    args.push("--json");
+    let (code, out, err) = run(&args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    assert!(!out.contains("NaN") && !out.contains("inf"), "{out}");
+    serde_json::from_str(&out).expect("one JSON object")
+}
+
+/// `--load-ratio Q` with the approximations: load control, the `slip` member's keys, the
+/// library's stick ratio at that load (same solve, so to 1e-8), aspect 1 and no `grid`.
+#[test]
+fn load_ratio_with_the_approximations() {
+    let m = coated_contact::CoatedHalfSpace::new(2.0, 0.3, 0.28).unwrap();
+    let p = coated_contact::slip::SlipProblem::new(m, 5.0, &Default::default()).unwrap();
+    for (ap, approximation) in [
+        ("soft", coated_contact::slip::Approximation::Soft),
+        ("stiff", coated_contact::slip::Approximation::Stiff),
+    ] {
+        let v = coefficients_json(&[
+            "--mu-ratio", "2", "--nu1", "0.3", "--nu0", "0.28", "--a-over-h", "5",
+            "--load-ratio", "0.6", "--approx", ap,
+        ]);
+        let s = &v["slip"];
+        let r = match p.stick_ratio_for_load(0.6, approximation).unwrap() {
+            coated_contact::slip::LoadState::PartialSlip(r) => r,
+            other => panic!("{other:?}"),
+        };
+        for (k, x) in [
+            ("px_over_f_pz", 0.6),
+            ("stick_ratio", r.stick_ratio),
+            ("stick_aspect", 1.0),
+            ("delta_mu1_a_over_px", r.delta_mu1_a_over_px),
+            ("center_symmetric_shear", r.center_symmetric_shear),
+        ] {
+            let got = s[k].as_f64().expect(k);
+            assert!((got - x).abs() <= 1e-8 * x.abs(), "{ap} {k}: {got} vs {x}");
+        }
+        assert!(s["error_estimate"].as_f64().unwrap() < 1e-6);
+        assert_eq!(s["approximation"].as_str(), Some(ap));
+        assert!(s.get("grid").is_none(), "grid is for exact only");
+        assert!(v["tangential"]["compliance"].is_f64(), "--load-ratio implies --tangential");
+    }
+}
+
+/// `--load-ratio Q --approx exact`: the surface solver's result (the same solve as the
+/// library's, so equal to rounding), with `stick_aspect`, `grid` and an estimate within the
+/// target 1e-3; for a homogeneous pair at nu = 0 it is Cattaneo-Mindlin to 1e-3.
+#[test]
+fn load_ratio_exact() {
+    let v = coefficients_json(&[
+        "--mu-ratio", "1", "--nu1", "0", "--nu0", "0", "--a-over-h", "0", "--load-ratio", "0.5",
+        "--approx", "exact",
+    ]);
+    let s = &v["slip"];
+    assert_eq!(s["approximation"].as_str(), Some("exact"));
+    let g = coated_contact::limits::cattaneo_mindlin::stick_ratio(0.5);
+    for (k, x) in [
+        ("px_over_f_pz", 0.5),
+        ("stick_ratio", g),
+        ("stick_aspect", 1.0),
+        ("delta_mu1_a_over_px", coated_contact::limits::cattaneo_mindlin::displacement(0.0, g)),
+        ("center_symmetric_shear", coated_contact::limits::cattaneo_mindlin::centre_shear(g)),
+    ] {
+        let got = s[k].as_f64().expect(k);
+        assert!((got - x).abs() <= 1e-3 * x.abs(), "{k}: {got} vs {x}");
+    }
+    let e = s["error_estimate"].as_f64().unwrap();
+    assert!(e > 0.0 && e <= 1e-3, "estimate {e}");
+    assert!(s["grid"].as_u64().unwrap() >= 40);
+    assert!(s.get("delta_over_f").is_none());
+}
+
+/// bad load ratios and combinations are refused naming the option and the range.
+#[test]
+fn load_ratio_refusals() {
+    let base = ["coefficients", "--mu-ratio", "0", "--nu1", "0.3", "--a-over-h", "1"];
+    for q in ["0", "1", "1.5", "-0.2", "x", "nan", "inf"] {
+        let mut a = base.to_vec();
+        a.extend(["--load-ratio", q]);
+        let (code, _, err) = run(&a);
+        assert_eq!(code, 2, "{q}");
+        assert!(err.contains("--load-ratio") && err.contains("between 0 and 1"), "{q}: {err}");
+    }
+    let mut a = base.to_vec();
+    a.extend(["--approx", "exact"]);
+    let (code, _, err) = run(&a);
+    assert_ne!(code, 0);
+    assert!(err.contains("--approx") && err.contains("--load-ratio"), "{err}");
+    let mut a = base.to_vec();
+    a.extend(["--load-ratio", "0.5", "--stick-ratio", "0.5"]);
+    let (code, _, err) = run(&a);
+    assert_eq!(code, 2);
+    assert!(err.contains("--load-ratio") && err.contains("--stick-ratio"), "{err}");
+}
+
+/// `--method surface`: the grid's coefficients and no-slip compliance against Nystrom (Table 2
+/// at a/H = 2: measured 1.4e-4 and 5e-5 in `tests/surface_coefficients.rs`), the same keys.
+#[test]
+fn method_surface() {
+    let args = [
+        "--mu-ratio", "2", "--nu1", "0.3", "--nu0", "0.28", "--a-over-h", "2", "--tangential",
+    ];
+    let nys = coefficients_json(&args);
+    let mut a = args.to_vec();
+    a.extend(["--method", "surface"]);
+    let surf = coefficients_json(&a);
+    assert_eq!(surf["normal"]["method"].as_str(), Some("surface"));
+    for k in ["c1", "c2", "c3"] {
+        let (g, w) = (surf["normal"][k].as_f64().unwrap(), nys["normal"][k].as_f64().unwrap());
+        assert!((g - w).abs() < 2e-4 * w, "{k}: {g} vs {w}");
+    }
+    let (g, w) = (
+        surf["tangential"]["compliance"].as_f64().unwrap(),
+        nys["tangential"]["compliance"].as_f64().unwrap(),
+    );
+    assert!((g - w).abs() < 5e-4 * w, "compliance {g} vs {w}");
+    for k in ["error_estimate", "peak_location", "nodes", "route"] {
+        assert!(surf["normal"].get(k).is_some(), "{k}");
+    }
+}

@@ -407,3 +407,48 @@ fn the_default_example_solves_at_a_tight_tolerance() {
     assert!((c1 - c0).abs() < 1e-8 * c0, "{c1} vs {c0}");
     assert!(tight.error_estimate < 1e-10);
 }
+
+/// `approximation = "exact"`: the surface solver's stick radius (area-equivalent), aspect and
+/// displacement; the same numbers as the library's exact solve at the scene's $a/H$ and load
+/// ratio (to 1e-9: the same computation), and within 1% of the soft approximation (the
+/// measured A/B-exact differences at these sizes are below 1e-2: docs/surface.md).
+#[test]
+fn exact_micro_slip_in_a_scene() {
+    let text = LAYERED.to_string() + "tangential = 10.0\nfriction = 0.4\napproximation = \"exact\"\n";
+    let r = solve_scene(&scene(&text), &tmp(), "x").unwrap();
+    let soft = solve_scene(
+        &scene(&(LAYERED.to_string() + "tangential = 10.0\nfriction = 0.4\n")),
+        &tmp(),
+        "s",
+    )
+    .unwrap();
+    assert!(r.plan.iter().any(|p| p.method.contains("exact")), "{:?}", r.plan);
+    let (c, x, d) = (
+        r.stick_radius.unwrap(),
+        r.stick_aspect.unwrap(),
+        r.tangential_displacement.unwrap(),
+    );
+    assert_eq!(soft.stick_aspect, Some(1.0));
+    assert!((x - 1.0).abs() < 0.1 && x != 1.0, "aspect {x}");
+    for (e, s, what) in [
+        (c, soft.stick_radius.unwrap(), "stick radius"),
+        (d, soft.tangential_displacement.unwrap(), "displacement"),
+    ] {
+        assert!((e - s).abs() < 1e-2 * s, "{what}: exact {e:e} soft {s:e}");
+    }
+    assert!(r.error_estimate <= 1e-3 && r.error_estimate > 0.0);
+}
+
+/// `approximation = "exact"` is refused, naming the key, for dissimilar bodies and with a
+/// fretting amplitude.
+#[test]
+fn exact_micro_slip_refusals() {
+    let dissimilar = std::fs::read_to_string("examples/coated_ball_on_aluminium.toml").unwrap()
+        + "approximation = \"exact\"\n";
+    let cycle = LAYERED.to_string()
+        + "friction = 0.4\ntangential_amplitude = 5.0\napproximation = \"exact\"\n";
+    for text in [dissimilar, cycle] {
+        let e = parse_scene(&text).err().map(|e| e.to_string()).unwrap_or_default();
+        assert!(e.contains("load.approximation") && e.contains("exact"), "{e}");
+    }
+}

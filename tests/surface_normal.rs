@@ -31,14 +31,16 @@ fn compare(label: &str, materials: &CoatedHalfSpace, a_over_h: f64, tol: f64, ra
         nystrom[2],
         tol,
     );
-    let a = refined(&lv, 1.0, |l| l.contact_radius);
+    // the fitted radius carries the edge's staircase noise (not monotone): the finest grid
+    // with its scatter, as `surface::coefficients` does
+    let a = scattered(&lv, |l| l.contact_radius);
     check(
         &format!("{label} a/H = {a_over_h} a (fitted contact radius)"),
         &a,
         1.0,
         radius_tol,
     );
-    let c2 = refined(&lv, 1.0, |l| l.c2);
+    let c2 = scattered(&lv, |l| l.c2);
     check(
         &format!("{label} a/H = {a_over_h} C2 (fitted radius)"),
         &c2,

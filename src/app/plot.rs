@@ -655,6 +655,162 @@ fn draw_heat_map<DB: DrawingBackend>(
     Ok(())
 }
 
+/// a tangential traction map on a grid of square cells, for [`write_slip_map`].
+#[derive(Debug, Clone)]
+pub struct SlipMap<'a> {
+    /// the title.
+    pub title: &'a str,
+    /// cells along $x$ and $y$ (values stored with $y$ fastest).
+    pub nx: usize,
+    /// cells along $y$.
+    pub ny: usize,
+    /// the first cell centre $(x_0, y_0)$ and the cell size $h$ (over $a$).
+    pub origin: (f64, f64, f64),
+    /// the coloured value per cell ($|q|/fp$ on the contact, `NaN` outside).
+    pub value: &'a [f64],
+    /// stick cells (outlined).
+    pub stick: &'a [bool],
+    /// the slip direction per cell (unit vector; zero where the cell sticks or is outside).
+    pub slip: &'a [(f64, f64)],
+    /// draw an arrow every `arrow_every` cells along each axis.
+    pub arrow_every: usize,
+}
+
+/// writes a [`SlipMap`] as SVG (600x560): cells coloured by the value, the boundary of the
+/// stick cells in white, slip-direction arrows in black, a colour bar.
+pub fn write_slip_map(map: &SlipMap, svg: &Path) -> Result<()> {
+    let n = map.nx * map.ny;
+    if map.value.len() != n || map.stick.len() != n || map.slip.len() != n || map.arrow_every == 0 {
+        return Err(Error::invalid(
+            "slip map",
+            format!("{} values for {} x {} cells", map.value.len(), map.nx, map.ny),
+            "one value, stick flag and slip direction per cell, arrows every >= 1 cells",
+        ));
+    }
+    create_parent(svg)?;
+    let root = SVGBackend::new(svg, (660, 560)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| io_error(svg, e))?;
+    draw_slip_map(map, &root).map_err(|e| io_error(svg, e))?;
+    root.present().map_err(|e| io_error(svg, e))
+}
+
+fn draw_slip_map<DB: DrawingBackend>(map: &SlipMap, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+    let (x0, y0, h) = map.origin;
+    let (xa, xb) = (x0 - 0.5 * h, x0 + (map.nx as f64 - 0.5) * h);
+    let (ya, yb) = (y0 - 0.5 * h, y0 + (map.ny as f64 - 0.5) * h);
+    let (plot_area, bar_area) = root.split_horizontally(560);
+    let span = (xb - xa).max(yb - ya);
+    let fmt = move |v: &f64| tick_label(*v, span);
+    let mut chart = ChartBuilder::on(&plot_area)
+        .caption(map.title, ("sans-serif", 16))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(52)
+        .build_cartesian_2d(xa..xb, ya..yb)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("x/a (load along x)")
+        .y_desc("y/a")
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .axis_desc_style(("sans-serif", 14))
+        .label_style(("sans-serif", 12))
+        .draw()?;
+    let idx = |i: usize, j: usize| i * map.ny + j;
+    let centre = |i: usize, j: usize| (x0 + i as f64 * h, y0 + j as f64 * h);
+    let mut cells = Vec::new();
+    for i in 0..map.nx {
+        for j in 0..map.ny {
+            let v = map.value[idx(i, j)];
+            if !v.is_finite() {
+                continue;
+            }
+            let (x, y) = centre(i, j);
+            cells.push(Rectangle::new(
+                [(x - 0.5 * h, y - 0.5 * h), (x + 0.5 * h, y + 0.5 * h)],
+                heat_colour(v).filled(),
+            ));
+        }
+    }
+    chart.draw_series(cells)?;
+    // the stick zone's outline: faces between a stick cell and a non-stick one
+    let mut edges = Vec::new();
+    for i in 0..map.nx {
+        for j in 0..map.ny {
+            if !map.stick[idx(i, j)] {
+                continue;
+            }
+            let (x, y) = centre(i, j);
+            let s = 0.5 * h;
+            let other = |di: i64, dj: i64| -> bool {
+                let (a, b) = (i as i64 + di, j as i64 + dj);
+                a < 0 || b < 0 || a >= map.nx as i64 || b >= map.ny as i64
+                    || !map.stick[idx(a as usize, b as usize)]
+            };
+            if other(-1, 0) {
+                edges.push(vec![(x - s, y - s), (x - s, y + s)]);
+            }
+            if other(1, 0) {
+                edges.push(vec![(x + s, y - s), (x + s, y + s)]);
+            }
+            if other(0, -1) {
+                edges.push(vec![(x - s, y - s), (x + s, y - s)]);
+            }
+            if other(0, 1) {
+                edges.push(vec![(x - s, y + s), (x + s, y + s)]);
+            }
+        }
+    }
+    chart.draw_series(edges.into_iter().map(|e| PathElement::new(e, WHITE.stroke_width(2))))?;
+    // slip directions
+    let k = map.arrow_every;
+    let len = 0.8 * k as f64 * h;
+    let mut arrows = Vec::new();
+    for i in (k / 2..map.nx).step_by(k) {
+        for j in (k / 2..map.ny).step_by(k) {
+            let (ux, uy) = map.slip[idx(i, j)];
+            let norm = ux.hypot(uy);
+            if !(norm > 0.0) || !map.value[idx(i, j)].is_finite() {
+                continue;
+            }
+            let (ux, uy) = (ux / norm, uy / norm);
+            let (x, y) = centre(i, j);
+            let (ax, ay) = (x - 0.5 * len * ux, y - 0.5 * len * uy);
+            let (bx, by) = (x + 0.5 * len * ux, y + 0.5 * len * uy);
+            let head = 0.3 * len;
+            let (c, sn) = (0.5f64.cos(), 0.5f64.sin());
+            let back = |sx: f64| -> (f64, f64) {
+                let (rx, ry) = (-ux * c - sx * uy * sn, -uy * c + sx * ux * sn);
+                (bx + head * rx, by + head * ry)
+            };
+            arrows.push(vec![(ax, ay), (bx, by)]);
+            arrows.push(vec![back(1.0), (bx, by), back(-1.0)]);
+        }
+    }
+    chart.draw_series(arrows.into_iter().map(|a| PathElement::new(a, BLACK.stroke_width(1))))?;
+    let mut bar = ChartBuilder::on(&bar_area)
+        .margin_top(50)
+        .margin_bottom(50)
+        .margin_right(12)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0.0..1.0, 0.0..1.0)?;
+    let v_fmt = |v: &f64| format!("{v:.1}");
+    bar.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_desc("|q|/fp")
+        .y_label_formatter(&v_fmt)
+        .label_style(("sans-serif", 12))
+        .draw()?;
+    let m = 64;
+    bar.draw_series((0..m).map(|k| {
+        let (a, b) = (k as f64 / m as f64, (k + 1) as f64 / m as f64);
+        Rectangle::new([(0.0, a), (1.0, b)], heat_colour(0.5 * (a + b)).filled())
+    }))?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

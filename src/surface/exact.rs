@@ -262,6 +262,11 @@ pub fn connected_from(set: &[bool], nx: usize, ny: usize, start: usize) -> Vec<b
     zone
 }
 
+/// the least relative accuracy the command line and scenes refine the exact micro-slip to
+/// (their tolerance, when larger, is used): $10^{-3}$, which the grids reach in seconds
+/// (`docs/surface.md`).
+pub const TARGET_FLOOR: f64 = 1e-3;
+
 /// the targets and limits of a refinement sequence.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Refinement {
@@ -278,7 +283,10 @@ impl Default for Refinement {
     fn default() -> Self {
         Refinement {
             target: 1e-3,
-            max_cells: 331,
+            // the stick zone's extents need about 70 cells across the stick diameter for
+            // 1e-3 (measured): 331 serve c/a >= 0.4, 801 down to c/a = 0.2; the sequence
+            // stops at the first grid that meets the target
+            max_cells: 801,
             min_levels: 3,
         }
     }

@@ -6,7 +6,7 @@ use coated_contact::Accuracy;
 use coated_contact::materials::CoatedHalfSpace;
 use coated_contact::normal::solve_normal;
 use coated_contact::surface::normal::IterationControls;
-use coated_contact::surface::refine::{extrapolate, Extrapolated};
+use coated_contact::surface::refine::{extrapolate, finest_with_scatter, Extrapolated};
 use coated_contact::surface::sphere::{LevelOutputs, Request, SphereContact};
 use coated_contact::surface::{FftPlanner, SurfaceBody, SurfacePair};
 
@@ -58,6 +58,12 @@ pub fn refined(
     let h: Vec<f64> = levels.iter().map(|l| l.h_over_a).collect();
     let v: Vec<f64> = levels.iter().map(&get).collect();
     extrapolate(&h, &v, order, 1e-9 * v[v.len() - 1].abs()).unwrap()
+}
+
+/// the finest level's value of one output with the scatter of the last grids as estimate.
+pub fn scattered(levels: &[LevelOutputs], get: impl Fn(&LevelOutputs) -> f64) -> Extrapolated {
+    let v: Vec<f64> = levels.iter().map(&get).collect();
+    finest_with_scatter(&v, 1e-9 * v[v.len() - 1].abs()).unwrap()
 }
 
 /// prints and checks `got` against `want`: absolute and relative difference within `tol`

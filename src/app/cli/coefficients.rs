@@ -9,7 +9,9 @@ use crate::error::{Error, Result};
 use crate::materials::CoatedHalfSpace;
 use crate::normal::Method;
 use crate::thin::route::{NormalCoefficients, TangentialCompliance};
-use crate::slip::{Approximation, SlipProblem};
+use crate::slip::{Approximation, LoadState, SlipProblem};
+use crate::surface::coefficients::surface_coefficients;
+use crate::surface::exact::{Refinement, SlipGrids};
 use crate::{Accuracy, Solver};
 
 /// the micro-slip approximations of `--approx`.
@@ -21,13 +23,18 @@ pub enum ApproxArg {
     /// A: no slip exact in the stick circle.
     #[value(alias = "a")]
     Stiff,
+    /// the exact solution: the vector Coulomb law on a grid (surface solver, needs
+    /// --load-ratio).
+    Exact,
 }
 
-impl From<ApproxArg> for Approximation {
-    fn from(a: ApproxArg) -> Self {
-        match a {
-            ApproxArg::Soft => Approximation::Soft,
-            ApproxArg::Stiff => Approximation::Stiff,
+impl ApproxArg {
+    /// the approximation of the axisymmetric slip solvers (`None` for exact).
+    pub fn model(self) -> Option<Approximation> {
+        match self {
+            ApproxArg::Soft => Some(Approximation::Soft),
+            ApproxArg::Stiff => Some(Approximation::Stiff),
+            ApproxArg::Exact => None,
         }
     }
 }
@@ -39,15 +46,9 @@ pub enum MethodArg {
     Nystrom,
     /// Chebyshev-Galerkin.
     Galerkin,
-}
-
-impl From<MethodArg> for Method {
-    fn from(m: MethodArg) -> Self {
-        match m {
-            MethodArg::Nystrom => Method::Nystrom,
-            MethodArg::Galerkin => Method::Galerkin,
-        }
-    }
+    /// the surface solver: piecewise-constant tractions on grids of 63..255 cells per side,
+    /// extrapolated (normal and no-slip problems).
+    Surface,
 }
 
 /// arguments of `coefficients`.
@@ -75,11 +76,17 @@ pub struct CoefficientsArgs {
     /// (paper section 4; implies --tangential).
     #[arg(long = "stick-ratio", allow_hyphen_values = true, value_parser = parse::unit_open)]
     pub stick_ratio: Option<f64>,
-    /// the micro-slip approximation.
+    /// P_x/(f P_z), tangential over limiting friction load, in (0, 1): adds the micro-slip
+    /// solution under load control (implies --tangential).
+    #[arg(long = "load-ratio", allow_hyphen_values = true, value_parser = parse::load_ratio,
+          conflicts_with = "stick_ratio")]
+    pub load_ratio: Option<f64>,
+    /// the micro-slip approximation (exact: with --load-ratio, to a relative accuracy of
+    /// max(--tolerance, 1e-3)).
     #[arg(long = "approx", value_enum, default_value = "soft")]
     pub approx: ApproxArg,
     /// discretisation of the normal and the no-slip tangential problems (the slip problem is
-    /// solved by Nystrom in either case).
+    /// solved by Nystrom unless --approx exact).
     #[arg(long, value_enum, default_value = "nystrom")]
     pub method: MethodArg,
     /// print one JSON object instead of a table.
@@ -128,7 +135,7 @@ pub struct CoefficientsJson {
     /// the tangential no-slip result, when `--tangential` is given.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tangential: Option<TangentialJson>,
-    /// the micro-slip result, when `--stick-ratio` is given.
+    /// the micro-slip result, when `--stick-ratio` or `--load-ratio` is given.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub slip: Option<SlipJson>,
     /// the fretting cycle, when `--cycle-amplitude` is given.
@@ -139,9 +146,11 @@ pub struct CoefficientsJson {
 /// the `slip` member of the JSON answer.
 #[derive(Debug, Serialize)]
 pub struct SlipJson {
-    /// $c/a$.
+    /// $c/a$ (exact: the area-equivalent radius $\sqrt{A_{\rm stick}/\pi}/a$).
     pub stick_ratio: f64,
-    /// `soft` or `stiff`.
+    /// the stick zone's extent along the load over that across it (1 for A and B).
+    pub stick_aspect: f64,
+    /// `soft`, `stiff` or `exact`.
     pub approximation: &'static str,
     /// $P_x/(fP_z)$.
     pub px_over_f_pz: f64,
@@ -149,10 +158,15 @@ pub struct SlipJson {
     pub delta_mu1_a_over_px: f64,
     /// $\tfrac12[\tau_{zr}^{(1)} - \tau_{z\theta}^{(1)}]$ at $r = 0$ over $P_x/(\pi a^2)$.
     pub center_symmetric_shear: f64,
-    /// $\delta/f$ (0 for soft).
-    pub delta_over_f: f64,
-    /// relative error estimate.
+    /// $\delta/f$ (0 for soft; absent for exact).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub delta_over_f: Option<f64>,
+    /// relative error estimate (exact: the largest of the four outputs', the aspect's
+    /// relative to 1).
     pub error_estimate: f64,
+    /// exact: cells across the contact diameter on the finest grid.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grid: Option<usize>,
 }
 
 /// the `tangential` member of the JSON answer.
@@ -176,6 +190,122 @@ fn finite_check(name: &str, v: f64) -> Result<f64> {
     }
 }
 
+/// the micro-slip answer of `--stick-ratio` or `--load-ratio`, in the JSON member's terms.
+#[derive(Debug, Clone, Copy)]
+struct SlipJsonValues {
+    stick_ratio: f64,
+    stick_aspect: f64,
+    approximation: &'static str,
+    px_over_f_pz: f64,
+    delta_mu1_a_over_px: f64,
+    center_symmetric_shear: f64,
+    delta_over_f: Option<f64>,
+    error_estimate: f64,
+    grid: Option<usize>,
+}
+
+impl SlipJsonValues {
+    fn json(&self) -> SlipJson {
+        SlipJson {
+            stick_ratio: self.stick_ratio,
+            stick_aspect: self.stick_aspect,
+            approximation: self.approximation,
+            px_over_f_pz: self.px_over_f_pz,
+            delta_mu1_a_over_px: self.delta_mu1_a_over_px,
+            center_symmetric_shear: self.center_symmetric_shear,
+            delta_over_f: self.delta_over_f,
+            error_estimate: self.error_estimate,
+            grid: self.grid,
+        }
+    }
+}
+
+fn from_model(r: &crate::slip::SlipSolution) -> SlipJsonValues {
+    SlipJsonValues {
+        stick_ratio: r.stick_ratio,
+        stick_aspect: 1.0,
+        approximation: r.approximation.name(),
+        px_over_f_pz: r.px_over_f_pz,
+        delta_mu1_a_over_px: r.delta_mu1_a_over_px,
+        center_symmetric_shear: r.center_symmetric_shear,
+        delta_over_f: Some(r.delta_over_f),
+        error_estimate: r.error_estimate,
+        grid: None,
+    }
+}
+
+use crate::surface::exact::TARGET_FLOOR as EXACT_TARGET_FLOOR;
+
+fn slip_answer(
+    args: &CoefficientsArgs,
+    materials: CoatedHalfSpace,
+    a_over_h: f64,
+    tolerance: f64,
+) -> Result<Option<SlipJsonValues>> {
+    let o = Accuracy::with_tolerance(tolerance.max(1e-12));
+    let values = match (args.stick_ratio, args.load_ratio, args.approx.model()) {
+        (None, None, None) => {
+            return Err(Error::invalid(
+                "--approx",
+                "exact",
+                "--approx exact with --load-ratio Q (the exact solution is load-controlled)",
+            ))
+        }
+        (None, None, Some(_)) => return Ok(None),
+        (Some(_), _, None) => {
+            return Err(Error::invalid(
+                "--approx",
+                "exact",
+                "soft or stiff with --stick-ratio (the exact stick zone is not a circle: give                  --load-ratio instead)",
+            ))
+        }
+        (Some(c), _, Some(ap)) => from_model(&SlipProblem::new(materials, a_over_h, &o)?.solve(c, ap)?),
+        (None, Some(q), Some(ap)) => {
+            match SlipProblem::new(materials, a_over_h, &o)?.stick_ratio_for_load(q, ap)? {
+                LoadState::PartialSlip(r) => from_model(&r),
+                LoadState::GrossSliding => {
+                    return Err(Error::invalid(
+                        "--load-ratio",
+                        q,
+                        "P_x/(f P_z) strictly between 0 and 1 (1 is gross sliding)",
+                    ))
+                }
+            }
+        }
+        (None, Some(q), None) => {
+            let normal = crate::normal::solve_normal(materials, a_over_h, &Accuracy::default())?;
+            let mut grids = SlipGrids::new(&normal)?;
+            let refinement = Refinement {
+                target: tolerance.max(EXACT_TARGET_FLOOR),
+                ..Refinement::default()
+            };
+            let (e, _) = grids.refine(q, &refinement)?;
+            SlipJsonValues {
+                stick_ratio: e.stick_ratio,
+                stick_aspect: e.stick_aspect,
+                approximation: "exact",
+                px_over_f_pz: e.px_over_f_pz,
+                delta_mu1_a_over_px: e.delta_mu1_a_over_px,
+                center_symmetric_shear: e.center_symmetric_shear,
+                delta_over_f: None,
+                error_estimate: e.error_estimate,
+                grid: Some(e.grid),
+            }
+        }
+    };
+    for v in [
+        values.stick_ratio,
+        values.stick_aspect,
+        values.px_over_f_pz,
+        values.delta_mu1_a_over_px,
+        values.center_symmetric_shear,
+        values.error_estimate,
+    ] {
+        finite_check("micro-slip output", v)?;
+    }
+    Ok(Some(values))
+}
+
 /// runs `coefficients`, returning the text to print.
 pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
     let (mu_ratio, nu1, a_over_h, tolerance) =
@@ -192,16 +322,30 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
         })?)
     };
     let materials = CoatedHalfSpace::new(mu_ratio, nu1, nu0.unwrap_or(0.0))?;
-    let method = Method::from(args.method);
-    let solver = Solver::new(Accuracy::with_tolerance(tolerance));
-    // Nystrom takes the route the size calls for (dense, or the fast thin-coating solver)
-    let (s, route) = match method {
-        Method::Nystrom => {
-            let (c, plan) = solver.coefficients(materials, a_over_h)?;
-            (c, plan.name)
+    let fretting_approx = match args.approx.model() {
+        Some(ap) => ap,
+        None if args.fretting.cycle_amplitude.is_some() => {
+            return Err(Error::invalid(
+                "--approx",
+                "exact",
+                "soft or stiff with --cycle-amplitude (fretting cycles use the approximations)",
+            ))
         }
-        Method::Galerkin => {
-            let g = solver.normal(materials, a_over_h, method)?;
+        None => Approximation::Soft,
+    };
+    let solver = Solver::new(Accuracy::with_tolerance(tolerance));
+    // nothing tangential is computed unless asked for; a slip load implies it
+    let want_tangential =
+        args.tangential || args.stick_ratio.is_some() || args.load_ratio.is_some();
+    let mut surface_cells = None;
+    // Nystrom takes the route the size calls for (dense, or the fast thin-coating solver)
+    let (s, route, t) = match args.method {
+        MethodArg::Nystrom => {
+            let (c, plan) = solver.coefficients(materials, a_over_h)?;
+            (c, plan.name, None)
+        }
+        MethodArg::Galerkin => {
+            let g = solver.normal(materials, a_over_h, Method::Galerkin)?;
             let c = NormalCoefficients {
                 c1: g.c1,
                 c2: g.c2,
@@ -210,21 +354,49 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 error_estimate: g.error_estimate,
                 nodes: g.nodes,
             };
-            (c, "chebyshev-galerkin".to_string())
+            (c, "chebyshev-galerkin".to_string(), None)
+        }
+        MethodArg::Surface => {
+            let g = surface_coefficients(&materials, a_over_h, want_tangential)?;
+            surface_cells = Some(g.cells_across);
+            let c = NormalCoefficients {
+                c1: g.c1,
+                c2: g.c2,
+                c3: g.c3,
+                peak_location: g.peak_location,
+                error_estimate: g.error_estimate,
+                nodes: g.cells_across,
+            };
+            let cells = &crate::surface::coefficients::CELLS;
+            let route = format!(
+                "surface grid (dc-fft), {}..{} cells per side, extrapolated",
+                cells[0],
+                cells[cells.len() - 1]
+            );
+            let t = g.tangential.map(|t| {
+                (
+                    TangentialCompliance {
+                        compliance: t.compliance,
+                        error_estimate: t.error_estimate,
+                        nodes: g.cells_across,
+                    },
+                    route.clone(),
+                )
+            });
+            (c, route, t)
         }
     };
     for (n, v) in [("C1", s.c1), ("C2", s.c2), ("C3", s.c3)] {
         finite_check(n, v)?;
     }
-    // nothing tangential is computed unless asked for; --stick-ratio implies it
-    let t = if args.tangential || args.stick_ratio.is_some() {
-        let (t, route) = match method {
-            Method::Nystrom => {
-                let (t, plan) = solver.tangential_compliance(materials, a_over_h)?;
-                (t, plan.name)
-            }
-            Method::Galerkin => {
-                let g = solver.tangential(materials, a_over_h, method)?;
+    let t = if !want_tangential {
+        None
+    } else if t.is_some() {
+        t
+    } else {
+        let (t, route) = match args.method {
+            MethodArg::Galerkin => {
+                let g = solver.tangential(materials, a_over_h, Method::Galerkin)?;
                 let t = TangentialCompliance {
                     compliance: g.compliance,
                     error_estimate: g.error_estimate,
@@ -232,34 +404,29 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 };
                 (t, "chebyshev-galerkin".to_string())
             }
-        };
-        finite_check("tangential compliance", t.compliance)?;
-        Some((t, route))
-    } else {
-        None
-    };
-    let slip = match args.stick_ratio {
-        Some(c) => {
-            let o = Accuracy::with_tolerance(tolerance.max(1e-12));
-            let r = SlipProblem::new(materials, a_over_h, &o)?.solve(c, args.approx.into())?;
-            for v in [
-                r.px_over_f_pz,
-                r.delta_mu1_a_over_px,
-                r.center_symmetric_shear,
-            ] {
-                finite_check("micro-slip output", v)?;
+            _ => {
+                let (t, plan) = solver.tangential_compliance(materials, a_over_h)?;
+                (t, plan.name)
             }
-            Some(r)
-        }
-        None => None,
+        };
+        Some((t, route))
     };
+    if let Some((t, _)) = &t {
+        finite_check("tangential compliance", t.compliance)?;
+    }
+    let slip = slip_answer(args, materials, a_over_h, tolerance)?;
     let fretting = super::fretting::fretting(
         &args.fretting,
         &materials,
         a_over_h,
-        args.approx.into(),
+        fretting_approx,
         tolerance,
     )?;
+    let method_name = match args.method {
+        MethodArg::Nystrom => Method::Nystrom.name(),
+        MethodArg::Galerkin => Method::Galerkin.name(),
+        MethodArg::Surface => "surface",
+    };
     if args.json {
         let j = CoefficientsJson {
             mu_ratio,
@@ -273,7 +440,7 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 error_estimate: s.error_estimate,
                 peak_location: s.peak_location,
                 nodes: s.nodes,
-                method: method.name().to_string(),
+                method: method_name.to_string(),
                 route: route.clone(),
             },
             tangential: t.as_ref().map(|(t, route)| TangentialJson {
@@ -282,22 +449,15 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 nodes: t.nodes,
                 route: route.clone(),
             }),
-            slip: slip.as_ref().map(|r| SlipJson {
-                stick_ratio: r.stick_ratio,
-                approximation: r.approximation.name(),
-                px_over_f_pz: r.px_over_f_pz,
-                delta_mu1_a_over_px: r.delta_mu1_a_over_px,
-                center_symmetric_shear: r.center_symmetric_shear,
-                delta_over_f: r.delta_over_f,
-                error_estimate: r.error_estimate,
-            }),
+            slip: slip.as_ref().map(|r| r.json()),
             fretting,
         };
         Ok(serde_json::to_string_pretty(&j).unwrap_or_default())
     } else {
-        let unit = match method {
-            Method::Galerkin => "Chebyshev terms",
-            Method::Nystrom => "Nystrom nodes",
+        let unit = match (args.method, surface_cells) {
+            (MethodArg::Galerkin, _) => "Chebyshev terms".to_string(),
+            (MethodArg::Surface, _) => "cells across the contact on the finest grid".to_string(),
+            _ => "Nystrom nodes".to_string(),
         };
         let mut text = coefficient_table(&materials, a_over_h, &s, &format!("{unit}; {route}"));
         if let Some((t, _)) = &t {
@@ -307,16 +467,29 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
             ));
         }
         if let Some(r) = &slip {
+            let given = if args.load_ratio.is_some() {
+                format!("P_x/(f P_z) = {}", r.px_over_f_pz)
+            } else {
+                format!("c/a = {}", r.stick_ratio)
+            };
             text.push_str(&format!(
-                "micro-slip ({} approximation), c/a = {}:\n  P_x/(f P_z) = {:.10}\n  Delta mu1 a / P_x = {:.10}   (one body)\n  (1/2)[tau_zr - tau_ztheta](0) / (P_x/(pi a^2)) = {:.10}\n  delta/f = {:.10}\n  relative error estimate {:.1e}\n",
-                r.approximation.name(),
-                r.stick_ratio,
+                "micro-slip ({} {}), {given}:\n  P_x/(f P_z) = {:.10}\n  c/a = {:.10}{}\n  stick zone aspect (along the load over across it) = {:.6}\n  Delta mu1 a / P_x = {:.10}   (one body)\n  (1/2)[tau_zr - tau_ztheta](0) / (P_x/(pi a^2)) = {:.10}\n",
+                r.approximation,
+                if r.grid.is_some() { "solution" } else { "approximation" },
                 r.px_over_f_pz,
+                r.stick_ratio,
+                if r.grid.is_some() { "   (area-equivalent radius)" } else { "" },
+                r.stick_aspect,
                 r.delta_mu1_a_over_px,
                 r.center_symmetric_shear,
-                r.delta_over_f,
-                r.error_estimate
             ));
+            if let Some(d) = r.delta_over_f {
+                text.push_str(&format!("  delta/f = {d:.10}\n"));
+            }
+            if let Some(g) = r.grid {
+                text.push_str(&format!("  grid: {g} cells across the contact diameter (finest)\n"));
+            }
+            text.push_str(&format!("  relative error estimate {:.1e}\n", r.error_estimate));
         }
         if let Some(f) = &fretting {
             text.push_str(&super::fretting::table(f));

@@ -63,6 +63,14 @@ pub fn unit_open(text: &str) -> Result<f64, String> {
     }
 }
 
+/// a load ratio $P_x/(fP_z)$ strictly between 0 and 1.
+pub fn load_ratio(text: &str) -> Result<f64, String> {
+    match number(text) {
+        Some(v) if v > 0.0 && v < 1.0 => Ok(v),
+        _ => Err("expected P_x/(f P_z) strictly between 0 and 1 (0: no tangential load, 1: gross sliding)".into()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -77,6 +85,10 @@ mod tests {
         assert_eq!(poisson("-0.99"), Ok(-0.99));
         assert!(tolerance("1e-14").is_err() && tolerance("1e-2").is_ok());
         assert!(unit_open("1").is_err() && unit_open("0.5").is_ok());
+        for bad in ["0", "1", "-0.2", "1.5", "nan", "inf"] {
+            assert!(load_ratio(bad).unwrap_err().contains("strictly between 0 and 1"), "{bad}");
+        }
+        assert_eq!(load_ratio("0.25"), Ok(0.25));
         assert!(positive("0").is_err() && positive("1e-300").is_ok());
     }
 }

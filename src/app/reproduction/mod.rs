@@ -18,11 +18,13 @@ use crate::transform::BetaRule;
 use crate::Solver;
 
 mod accuracy;
+mod exact_slip;
 mod figures;
 mod fretting;
 mod tables;
 
 pub use accuracy::*;
+pub use exact_slip::*;
 pub use figures::*;
 pub use fretting::*;
 pub use tables::*;
@@ -43,6 +45,10 @@ pub struct ReproduceArgs {
     /// [`COMPARE_TOLERANCE`] of the column's largest magnitude.
     #[arg(long, value_name = "DIR")]
     pub compare: Option<PathBuf>,
+    /// `reproduce_exact_slip` only: the full sweep of a/H and Gamma (minutes; the default
+    /// part is the one `reproduce_all` runs).
+    #[arg(long)]
+    pub full: bool,
 }
 
 impl ReproduceArgs {
@@ -253,7 +259,7 @@ pub fn run_all() -> ExitCode {
         jobs.push((name, Box::new(move |o| slip_table_figure(name, o))));
     }
     type Figure = fn(&Path) -> Result<Vec<String>>;
-    let figures: [(&str, Figure); 9] = [
+    let figures: [(&str, Figure); 10] = [
         ("fig2", figure2),
         ("fig3", figure3),
         ("fig4", figure4),
@@ -262,6 +268,7 @@ pub fn run_all() -> ExitCode {
         ("fig7", figure7),
         ("fig8", figure8),
         ("fretting", fretting_figures),
+        ("exact_slip", exact_slip_figures),
         ("accuracy_vs_time", accuracy_replot),
     ];
     for (name, job) in figures {
@@ -272,6 +279,8 @@ pub fn run_all() -> ExitCode {
         let r = job(&out).map(|_| (1, 0, 0));
         let what = if name == "accuracy_vs_time" {
             "re-plotted from the measured figures/accuracy_vs_time.csv; reproduce_accuracy re-measures"
+        } else if name == "exact_slip" {
+            "exact micro-slip beside A and B, issue 13; estimates in the CSV"
         } else if name == "fretting" {
             "loops and energy per cycle, issue 14; homogeneous pair checked against Mindlin-Deresiewicz"
         } else if name.starts_with("table") {

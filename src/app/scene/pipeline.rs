@@ -85,7 +85,10 @@ impl Scene {
                 },
             ));
             if self.friction.is_some() {
-                let m = if closed {
+                let m = if self.exact_slip {
+                    "exact: vector Coulomb law on grids (surface solver, dc-fft), extrapolated"
+                        .to_string()
+                } else if closed {
                     format!("cattaneo-mindlin (closed form){uncoupled}")
                 } else {
                     format!("{} approximation, {kernel}{uncoupled}", self.approximation.name())
@@ -128,6 +131,11 @@ pub struct SceneResult {
     /// stick radius $c$ (m), with friction and partial slip.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stick_radius: Option<f64>,
+    /// extent of the stick zone along the load over that across it, with friction and
+    /// partial slip (1 for the approximations and Cattaneo-Mindlin, whose zone is a circle;
+    /// measured by the exact solution).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stick_aspect: Option<f64>,
     /// relative tangential displacement $2\Delta$ of the two bodies (m), with friction and
     /// partial slip.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -396,6 +404,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
         coefficients: normal.coefficients,
         tangential_compliance: None,
         stick_radius: None,
+        stick_aspect: None,
         tangential_displacement: None,
         gross_sliding: None,
         energy_per_cycle: None,
@@ -468,8 +477,18 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                 let ratio = px / (f * pz);
                 if ratio >= 1.0 {
                     r.gross_sliding = Some(true);
+                } else if scene.exact_slip {
+                    let m = CoatedHalfSpace::homogeneous(nu)?;
+                    let e = exact_slip(&solver, m, 0.0, ratio, scene.tolerance)?;
+                    est = est.max(e.error_estimate);
+                    r.gross_sliding = Some(false);
+                    r.stick_radius = Some(e.stick_ratio * a);
+                    r.stick_aspect = Some(e.stick_aspect);
+                    r.tangential_displacement =
+                        Some(2.0 * e.delta_mu1_a_over_px * px / (mu * a));
                 } else {
                     let g = cattaneo_mindlin::stick_ratio(ratio);
+                    r.stick_aspect = Some(1.0);
                     r.gross_sliding = Some(false);
                     r.stick_radius = Some(g * a);
                     r.tangential_displacement =
@@ -491,7 +510,21 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
             if let Some(step) = r.plan.get_mut(1) {
                 step.method = format!("{}, {}{}", route.name, kernel_name(&pair), uncoupled(&pair));
             }
-            if let Some(f) = scene.friction {
+            if let (Some(f), true) = (scene.friction, scene.exact_slip) {
+                let ratio = px / (f * pz);
+                if ratio >= 1.0 {
+                    r.gross_sliding = Some(true);
+                } else {
+                    let normal = solver.normal(&pair, lam, Method::Nystrom)?;
+                    let e = exact_from_normal(&normal, ratio, scene.tolerance)?;
+                    est = est.max(e.error_estimate);
+                    r.gross_sliding = Some(false);
+                    r.stick_radius = Some(e.stick_ratio * a);
+                    r.stick_aspect = Some(e.stick_aspect);
+                    r.tangential_displacement =
+                        Some(2.0 * e.delta_mu1_a_over_px * px / (mu * a));
+                }
+            } else if let Some(f) = scene.friction {
                 let ratio = px / (f * pz);
                 let problem = SlipProblem::new_with(
                     solver.transforms(),
@@ -512,6 +545,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                     None => {
                         r.gross_sliding = Some(false);
                         r.stick_radius = Some(a);
+                        r.stick_aspect = Some(1.0);
                         r.tangential_displacement = Some(t_compliance * px);
                     }
                     Some(LoadState::GrossSliding) => r.gross_sliding = Some(true),
@@ -519,6 +553,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                         est = est.max(sl.error_estimate);
                         r.gross_sliding = Some(false);
                         r.stick_radius = Some(sl.stick_ratio * a);
+                        r.stick_aspect = Some(1.0);
                         r.tangential_displacement =
                             Some(2.0 * sl.delta_mu1_a_over_px * px / (mu * a));
                         slip = Some((problem, sl.stick_ratio, f));
@@ -548,6 +583,33 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
     finish(r, est, &scales)
 }
 
+/// the exact micro-slip of an identical pair at load ratio `ratio`, refined to
+/// `max(tolerance, 1e-3)` (the surface solver, [`crate::surface::exact`]).
+fn exact_from_normal(
+    normal: &crate::normal::NormalSolution,
+    ratio: f64,
+    tolerance: f64,
+) -> Result<crate::surface::exact::ExactSlip> {
+    use crate::surface::exact::{Refinement, SlipGrids};
+    let mut grids = SlipGrids::new(normal)?;
+    let refinement = Refinement {
+        target: tolerance.max(crate::surface::exact::TARGET_FLOOR),
+        ..Refinement::default()
+    };
+    Ok(grids.refine(ratio, &refinement)?.0)
+}
+
+fn exact_slip(
+    solver: &Solver,
+    m: CoatedHalfSpace,
+    a_over_h: f64,
+    ratio: f64,
+    tolerance: f64,
+) -> Result<crate::surface::exact::ExactSlip> {
+    let normal = solver.normal(m, a_over_h, Method::Nystrom)?;
+    exact_from_normal(&normal, ratio, tolerance)
+}
+
 /// the checks every result passes before it is returned.
 fn finish(mut r: SceneResult, est: f64, scales: &ContactScales) -> Result<SceneResult> {
     r.error_estimate = est;
@@ -562,6 +624,7 @@ fn finish(mut r: SceneResult, est: f64, scales: &ContactScales) -> Result<SceneR
         .iter()
         .chain(r.tangential_compliance.iter())
         .chain(r.stick_radius.iter())
+        .chain(r.stick_aspect.iter())
         .chain(r.tangential_displacement.iter())
         .all(|v| v.is_finite());
     if !finite {

@@ -54,8 +54,20 @@ struct FileLoad {
     normal: f64,
     tangential: Option<f64>,
     friction: Option<f64>,
-    approximation: Option<Approximation>,
+    approximation: Option<LoadApproximation>,
     tangential_amplitude: Option<f64>,
+}
+
+/// `load.approximation`: one of the paper's two, or the exact solution on a grid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum LoadApproximation {
+    #[serde(alias = "a", alias = "A", alias = "Stiff")]
+    Stiff,
+    #[serde(alias = "b", alias = "B", alias = "Soft")]
+    Soft,
+    #[serde(alias = "Exact")]
+    Exact,
 }
 
 #[derive(Debug, Deserialize, Default)]
@@ -109,8 +121,11 @@ pub struct Scene {
     pub tangential_load: Option<f64>,
     /// friction coefficient $f$.
     pub friction: Option<f64>,
-    /// the micro-slip approximation (soft unless `approximation = "stiff"`).
+    /// the micro-slip approximation (soft unless `approximation = "stiff"`; soft for the
+    /// parts the exact solution does not cover when `approximation = "exact"`).
     pub approximation: Approximation,
+    /// `approximation = "exact"`: the micro-slip by the surface solver (identical bodies).
+    pub exact_slip: bool,
     /// draw the interface stresses.
     pub interface_stresses: bool,
     /// draw the surface stresses.
@@ -422,6 +437,24 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
     let fretting_loop = out.fretting_loop.unwrap_or(false);
     let tangential_amplitude =
         super::fretting::check(f.load.tangential_amplitude, friction, normal_load, fretting_loop)?;
+    if f.load.approximation == Some(LoadApproximation::Exact) {
+        if tangential_amplitude.is_some() {
+            return Err(Error::invalid(
+                "load.approximation",
+                "\"exact\"",
+                "\"soft\" or \"stiff\" with load.tangential_amplitude (fretting cycles use the \
+                 approximations; the exact solution is for monotonic loading)",
+            ));
+        }
+        if !pair.is_identical() {
+            return Err(Error::invalid(
+                "load.approximation",
+                "\"exact\"",
+                "\"soft\" or \"stiff\" for two different bodies (the exact surface solution is \
+                 for two identical bodies, whose normal-tangential coupling cancels)",
+            ));
+        }
+    }
     let solver = f.solver.unwrap_or_default();
     let tolerance = solver.tolerance.unwrap_or(1e-8);
     let (lo, hi) = TOLERANCE_RANGE;
@@ -438,7 +471,11 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
         normal_load,
         tangential_load,
         friction,
-        approximation: f.load.approximation.unwrap_or(Approximation::Soft),
+        approximation: match f.load.approximation {
+            Some(LoadApproximation::Stiff) => Approximation::Stiff,
+            _ => Approximation::Soft,
+        },
+        exact_slip: f.load.approximation == Some(LoadApproximation::Exact),
         interface_stresses: out.interface_stresses.unwrap_or(false),
         surface_stresses: out.surface_stresses.unwrap_or(false),
         method: solver.method.unwrap_or(Method::Nystrom),

@@ -151,10 +151,17 @@ pub fn report(scene: &Scene, r: &SceneResult) -> String {
         }
         (Some(false), Some(c), Some(d)) => s.push_str(&format!(
             "stick radius c           {}   (c/a = {:.4})\n\
-             tangential displacement  {}   (2 Delta, relative, with slip)\n",
+             tangential displacement  {}   (2 Delta, relative, with slip)\n{}",
             si(c, "m"),
             c / r.contact_radius,
             si(d, "m"),
+            match (scene.exact_slip, r.stick_aspect) {
+                (true, Some(x)) => format!(
+                    "stick zone aspect       {x:.5}   (extent along the load over across it; c \
+                     is the area-equivalent radius of the exact solution)\n"
+                ),
+                _ => String::new(),
+            },
         )),
         _ => {}
     }
