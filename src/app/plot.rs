@@ -771,7 +771,7 @@ fn draw_slip_map<DB: DrawingBackend>(map: &SlipMap, root: &DrawingArea<DB, Shift
         for j in (k / 2..map.ny).step_by(k) {
             let (ux, uy) = map.slip[idx(i, j)];
             let norm = ux.hypot(uy);
-            if !(norm > 0.0) || !map.value[idx(i, j)].is_finite() {
+            if norm.is_nan() || norm <= 0.0 || !map.value[idx(i, j)].is_finite() {
                 continue;
             }
             let (ux, uy) = (ux / norm, uy / norm);

@@ -89,6 +89,9 @@ fn check_inputs(grid: &Grid, bound: &[f64], load: (f64, f64), previous: &Tractio
     Ok(())
 }
 
+/// a starting traction $(q_x, q_y)$ and shift for [`solve_slip_newton`].
+pub type WarmStart<'a> = (&'a [f64], &'a [f64], (f64, f64));
+
 /// solves one loading step from `previous` to the force `load` with the friction bound
 /// `bound` ($fp_i$ per cell, 0 outside the contact), starting from the traction and shift
 /// increment `start` (for example the solution on a coarser grid, interpolated; `None`: the
@@ -99,7 +102,7 @@ pub fn solve_slip_newton(
     bound: &[f64],
     load: (f64, f64),
     previous: &TractionState,
-    start: Option<(&[f64], &[f64], (f64, f64))>,
+    start: Option<WarmStart>,
     controls: &IterationControls,
 ) -> Result<(SlipContact, NewtonCounts)> {
     controls.check()?;
@@ -265,7 +268,7 @@ pub fn solve_slip_newton(
         stick[k] = fx[k].hypot(fy[k]) < STICK_MARGIN * bound[k];
     }
     let fresh = (rr / cells as f64).sqrt() / rho / scale;
-    if !(fresh < 10.0 * controls.tolerance) {
+    if fresh.is_nan() || fresh >= 10.0 * controls.tolerance {
         return Err(Error::not_converged(
             "partial-slip step (semismooth Newton)",
             format!(

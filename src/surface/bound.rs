@@ -203,8 +203,8 @@ mod tests {
         let m = crate::materials::CoatedHalfSpace::homogeneous(0.3).unwrap();
         let n = crate::normal::solve_normal(m, 0.0, &crate::Accuracy::default()).unwrap();
         let table = PressureTable::new(&n).unwrap();
-        for (x, y) in [(0.0, 0.0), (0.3, 0.4), (0.7, -0.1)] {
-            let want = 1.5 * (1.0 - x * x - y * y as f64).sqrt();
+        for (x, y) in [(0.0f64, 0.0f64), (0.3, 0.4), (0.7, -0.1)] {
+            let want = 1.5 * (1.0 - x * x - y * y).sqrt();
             assert!((table.at(x, y) - want).abs() < 1e-12, "{x} {y}");
         }
         let grid = Grid::centred(37, 1.07).unwrap();

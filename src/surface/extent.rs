@@ -52,8 +52,9 @@ fn polynomial_fit(points: &[(f64, f64)], degree: usize) -> Option<Vec<f64>> {
         }
         for r in c + 1..m {
             let f = a[r][c] / a[c][c];
-            for k in c..m {
-                a[r][k] -= f * a[c][k];
+            let (upper, lower) = a.split_at_mut(r);
+            for (x, &p) in lower[0][c..m].iter_mut().zip(&upper[c][c..m]) {
+                *x -= f * p;
             }
             b[r] -= f * b[c];
         }

@@ -348,7 +348,7 @@ impl LinearProblem<'_> {
             self.apply(&dx, &dy, &mut ax, &mut ay);
             iterations += 1;
             let dad = dot(&dx, &dy, &ax, &ay);
-            if !(dad > 0.0) {
+            if dad.is_nan() || dad <= 0.0 {
                 break;
             }
             let alpha = rz / dad;
@@ -376,7 +376,7 @@ impl LinearProblem<'_> {
             ry[k] -= by[k];
         }
         let (l, fresh) = measure(&rx, &ry, (0.0, 0.0));
-        if !(fresh < 10.0 * tolerance.max(1e-14)) {
+        if fresh.is_nan() || fresh >= 10.0 * tolerance.max(1e-14) {
             return Err(Error::not_converged(
                 "tangential linear solve",
                 format!(
