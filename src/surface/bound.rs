@@ -10,11 +10,14 @@
 //! until the table matches $\hat p$ between the nodes to $10^{-10}$ of $\max\hat p$ (the
 //! pressure's own quadrature is good to about $10^{-12}$).
 //!
-//! the cell averages: a $4\times4$ Gauss rule on cells at least four cells inside the edge; on
-//! the others, for each $x$ the $y$-integral with $y = c\sin\phi$ ($c = \sqrt{1-x^2}$, which
+//! the cell averages: a $4\times4$ Gauss rule on cells more than sixteen cells inside the edge;
+//! on the others, for each $x$ the $y$-integral with $y = c\sin\phi$ ($c = \sqrt{1-x^2}$, which
 //! makes $\sqrt{c^2-y^2}\,dy = c^2\cos^2\phi\,d\phi$ smooth) and the $x$-integral split where the
-//! chord's end crosses the cell's sides, with $x = \cos\theta$ near $|x| = 1$; 8-point Gauss
-//! rules throughout. So $h^2\sum_i\bar p_i = \pi a^2$ (the load) to about $10^{-12}$.
+//! chord's end crosses the cell's sides, with $x = \cos\theta$ and
+//! $\theta = \bar\theta + \Delta\sin(\pi v/2)$ on each piece (the crossing leaves a
+//! $(\theta - \theta_c)^{3/2}$ end, which the sine map makes smooth); 16-point Gauss rules. So
+//! $h^2\sum_i\bar p_i = \pi a^2$ (the load) to $10^{-14}$ (unit test, Hertz on 21..127 cells;
+//! with 8 points and no sine map it was $10^{-8}$).
 
 use crate::error::{Error, Result};
 use crate::normal::NormalSolution;
@@ -130,7 +133,10 @@ impl PressureTable {
             return 0.0;
         }
         let far = x1.abs().max(x2.abs()).hypot(y1.abs().max(y2.abs()));
-        if far < 1.0 - 4.0 * h {
+        // a 4x4 Gauss rule errs like (h/d)^8 at a distance d from the edge, where the
+        // square root's derivatives grow: only deep inside (d > 16h; measured load defect of
+        // the sum 2e-9..1e-8 with d > 4h, below 1e-12 with d > 16h)
+        if far < 1.0 - 16.0 * h {
             let (g, w) = crate::quadrature::gauss_legendre(4);
             let mut s = 0.0;
             for (a, wa) in g.iter().zip(&w) {
@@ -140,7 +146,7 @@ impl PressureTable {
             }
             return 0.25 * s;
         }
-        let rule = crate::quadrature::gauss_legendre(8);
+        let rule = crate::quadrature::gauss_legendre(16);
         // split the x-range at the chord ends' crossings of the sides y1, y2 and at |x| = 1
         let lo = x1.max(-1.0);
         let hi = x2.min(1.0);
@@ -165,13 +171,16 @@ impl PressureTable {
             let (t1, t2) = (p[1].clamp(-1.0, 1.0).acos(), p[0].clamp(-1.0, 1.0).acos());
             let (g, w) = &rule;
             let (mid, half) = (0.5 * (t1 + t2), 0.5 * (t2 - t1));
+            // and theta = mid + half sin(pi v/2): where a chord end crosses a cell side the
+            // column integral has a (theta - theta_c)^{3/2} end, which this makes smooth
+            let q = std::f64::consts::FRAC_PI_2;
             total += half
                 * g.iter()
                     .zip(w)
                     .map(|(&u, &wu)| {
-                        let th = mid + half * u;
+                        let th = mid + half * (q * u).sin();
                         let xx = th.cos();
-                        wu * th.sin() * self.column(xx, y1, y2, &rule)
+                        wu * q * (q * u).cos() * th.sin() * self.column(xx, y1, y2, &rule)
                     })
                     .sum::<f64>();
         }
@@ -197,7 +206,7 @@ mod tests {
     use super::*;
 
     /// Hertz: $\hat p = \tfrac32\sqrt{1-\rho^2}$, cell averages sum to the load to $10^{-12}$
-    /// (relative), on a grid that cuts the edge everywhere.
+    /// (relative; measured $\le 7\cdot10^{-15}$) on grids that cut the edge everywhere.
     #[test]
     fn hertz_cell_averages_carry_the_load() {
         let m = crate::materials::CoatedHalfSpace::homogeneous(0.3).unwrap();
@@ -207,9 +216,14 @@ mod tests {
             let want = 1.5 * (1.0 - x * x - y * y).sqrt();
             assert!((table.at(x, y) - want).abs() < 1e-12, "{x} {y}");
         }
-        let grid = Grid::centred(37, 1.07).unwrap();
-        let p = table.on_grid(&grid);
-        let d = load_defect(&p, &grid);
-        assert!(d.abs() < 1e-12, "load defect {d:.2e}");
+        let mut worst = 0.0f64;
+        for (n, l) in [(21, 1.13), (37, 1.07), (63, 1.04), (127, 1.02)] {
+            let grid = Grid::centred(n, l).unwrap();
+            let p = table.on_grid(&grid);
+            let d = load_defect(&p, &grid);
+            println!("{n} cells: load defect {d:.2e}");
+            worst = worst.max(d.abs());
+        }
+        assert!(worst < 1e-12, "load defect {worst:.2e}");
     }
 }

@@ -256,7 +256,7 @@ fn slip_answer(
             return Err(Error::invalid(
                 "--approx",
                 "exact",
-                "soft or stiff with --stick-ratio (the exact stick zone is not a circle: give                  --load-ratio instead)",
+                "soft or stiff with --stick-ratio (the exact stick zone is not a circle: give --load-ratio instead)",
             ))
         }
         (Some(c), _, Some(ap)) => from_model(&SlipProblem::new(materials, a_over_h, &o)?.solve(c, ap)?),

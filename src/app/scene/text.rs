@@ -157,7 +157,7 @@ pub fn report(scene: &Scene, r: &SceneResult) -> String {
             si(d, "m"),
             match (scene.exact_slip, r.stick_aspect) {
                 (true, Some(x)) => format!(
-                    "stick zone aspect       {x:.5}   (extent along the load over across it; c \
+                    "stick zone aspect        {x:.5}   (extent along the load over across it; c \
                      is the area-equivalent radius of the exact solution)\n"
                 ),
                 _ => String::new(),
@@ -176,7 +176,9 @@ pub fn report(scene: &Scene, r: &SceneResult) -> String {
         "assumptions              linear elasticity, frictionless normal contact, a contact \
          small against R (a/R = {:.2e}), perfectly bonded coatings{}\n",
         r.contact_radius / p.effective_radius(),
-        if scene.friction.is_some() {
+        if scene.friction.is_some() && scene.exact_slip {
+            ", Amontons-Coulomb friction (the exact vector law on a grid)"
+        } else if scene.friction.is_some() {
             ", Amontons-Coulomb friction with the paper's micro-slip approximation"
         } else {
             ""
