@@ -23,14 +23,15 @@
 
 use serde::Serialize;
 
-use super::coefficients::CoefficientsArgs;
+use super::coefficients::{CoefficientsArgs, MethodArg};
 use super::parse;
 use crate::error::{Error, Result};
 use crate::fields::{
     indicators, Extremum, IndicatorOptions, Indicators, INDICATORS_FROM, INDICATORS_UP_TO,
 };
 use crate::materials::CoatedHalfSpace;
-use crate::slip::SlipProblem;
+use crate::slip::{Approximation, LoadState, SlipProblem};
+use crate::normal::Method;
 use crate::{Accuracy, Solver};
 
 /// the options of `coefficients` that ask for the stresses inside.
@@ -145,7 +146,27 @@ pub(super) fn check(args: &CoefficientsArgs) -> Result<()> {
             ),
         ));
     }
-    if args.tangential && args.stick_ratio.is_none() && s.sliding_friction.is_none() {
+    if matches!(args.method, MethodArg::Surface) {
+        return Err(Error::invalid(
+            "--method",
+            "surface",
+            "nystrom or galerkin with --subsurface (the stresses inside take the axisymmetric \
+             solvers' tractions)",
+        ));
+    }
+    if args.approx.model().is_none() && (args.stick_ratio.is_some() || args.load_ratio.is_some()) {
+        return Err(Error::invalid(
+            "--approx",
+            "exact",
+            "soft or stiff with --subsurface (the exact micro-slip traction lives on a grid the \
+             stresses inside do not take yet)",
+        ));
+    }
+    if args.tangential
+        && args.stick_ratio.is_none()
+        && args.load_ratio.is_none()
+        && s.sliding_friction.is_none()
+    {
         return Err(Error::invalid(
             "--tangential",
             "with --subsurface and neither --stick-ratio nor --sliding-friction",
@@ -170,18 +191,38 @@ pub(super) fn subsurface(
     check(args)?;
     let lam = args.a_over_h;
     let friction = args.subsurface.sliding_friction;
-    let (traction, load_case, px_over_pz, f) = match args.stick_ratio {
+    let approx = args.approx.model().unwrap_or(Approximation::Soft);
+    let o = Accuracy::with_tolerance(args.tolerance.max(1e-12));
+    // a load ratio is turned into its stick ratio by the approximation's own load control
+    let stick_ratio = match (args.stick_ratio, args.load_ratio) {
+        (Some(c), _) => Some(c),
+        (None, Some(q)) => match SlipProblem::new(*materials, lam, &o)?.stick_ratio_for_load(q, approx)? {
+            LoadState::PartialSlip(r) => Some(r.stick_ratio),
+            LoadState::GrossSliding => {
+                return Err(Error::invalid(
+                    "--load-ratio",
+                    q,
+                    "P_x/(f P_z) strictly between 0 and 1 (1 is gross sliding)",
+                ))
+            }
+        },
+        (None, None) => None,
+    };
+    let (traction, load_case, px_over_pz, f) = match stick_ratio {
         Some(c) => {
             let f = friction.unwrap_or(1.0);
-            let o = Accuracy::with_tolerance(args.tolerance.max(1e-12));
             let problem = SlipProblem::new(*materials, lam, &o)?;
-            let sol = problem.solve(c, args.approx.into())?;
-            let t = problem.load_case_traction(c, args.approx.into(), f)?;
+            let sol = problem.solve(c, approx)?;
+            let t = problem.load_case_traction(c, approx, f)?;
             let name = format!("normal + micro-slip ({}, c/a = {c})", sol.approximation.name());
             (t, name, f * sol.px_over_f_pz, Some(f))
         }
         None => {
-            let normal = solver.normal(*materials, lam, args.method.into())?.traction();
+            let method = match args.method {
+                MethodArg::Galerkin => Method::Galerkin,
+                _ => Method::Nystrom,
+            };
+            let normal = solver.normal(*materials, lam, method)?.traction();
             match friction {
                 Some(f) => (normal.with_sliding(f)?, "normal + sliding".to_string(), f, Some(f)),
                 None => (normal, "normal".to_string(), 0.0, None),

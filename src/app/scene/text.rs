@@ -151,10 +151,17 @@ pub fn report(scene: &Scene, r: &SceneResult) -> String {
         }
         (Some(false), Some(c), Some(d)) => s.push_str(&format!(
             "stick radius c           {}   (c/a = {:.4})\n\
-             tangential displacement  {}   (2 Delta, relative, with slip)\n",
+             tangential displacement  {}   (2 Delta, relative, with slip)\n{}",
             si(c, "m"),
             c / r.contact_radius,
             si(d, "m"),
+            match (scene.exact_slip, r.stick_aspect) {
+                (true, Some(x)) => format!(
+                    "stick zone aspect        {x:.5}   (extent along the load over across it; c \
+                     is the area-equivalent radius of the exact solution)\n"
+                ),
+                _ => String::new(),
+            },
         )),
         _ => {}
     }
@@ -169,7 +176,9 @@ pub fn report(scene: &Scene, r: &SceneResult) -> String {
         "assumptions              linear elasticity, frictionless normal contact, a contact \
          small against R (a/R = {:.2e}), perfectly bonded coatings{}\n",
         r.contact_radius / p.effective_radius(),
-        if scene.friction.is_some() {
+        if scene.friction.is_some() && scene.exact_slip {
+            ", Amontons-Coulomb friction (the exact vector law on a grid)"
+        } else if scene.friction.is_some() {
             ", Amontons-Coulomb friction with the paper's micro-slip approximation"
         } else {
             ""
