@@ -48,7 +48,7 @@ pub mod trace;
 pub mod transform;
 
 #[cfg(feature = "app")]
-pub use app::{cli, fit, plot, reference, report, reproduction, scene};
+pub use app::{cli, fit, plot, reference, report, reproduction, scene, sweep};
 
 pub use accuracy::Accuracy;
 pub use error::{Error, Result};

@@ -12,6 +12,9 @@ use plotters::prelude::*;
 
 use crate::error::{Error, Result};
 
+mod grid;
+pub use grid::GridMap;
+
 /// one curve: (x, y) points joined by a line.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
@@ -626,33 +629,7 @@ fn draw_heat_map<DB: DrawingBackend>(
             )))?;
         }
     }
-    // the colour bar
-    let mut bar = ChartBuilder::on(&bar_area)
-        .margin_top(50)
-        .margin_bottom(60)
-        .margin_right(12)
-        .y_label_area_size(62)
-        .build_cartesian_2d(0.0..1.0, lo..hi)?;
-    let span = hi - lo;
-    let v_fmt = move |v: &f64| tick_label(*v, span);
-    bar.configure_mesh()
-        .disable_mesh()
-        .disable_x_axis()
-        .y_label_formatter(&v_fmt)
-        .label_style(("sans-serif", 12))
-        .draw()?;
-    let n = 64;
-    bar.draw_series((0..n).map(|k| {
-        let (a, b) = (
-            lo + span * k as f64 / n as f64,
-            lo + span * (k + 1) as f64 / n as f64,
-        );
-        Rectangle::new(
-            [(0.0, a), (1.0, b)],
-            heat_colour((k as f64 + 0.5) / n as f64).filled(),
-        )
-    }))?;
-    Ok(())
+    grid::colour_bar(&bar_area, lo, hi)
 }
 
 #[cfg(test)]

@@ -3,19 +3,23 @@
 //!
 //! `coated-contact coefficients ...` answers a dimensionless query, `solve SCENE` a physical
 //! one, `indent SCENE --loads ...` draws an indentation curve, `fit SCENE --data FILE.csv
-//! --unknown PATH` fits a coating to a measured one; with no subcommand the embedded default
-//! scene is solved.
+//! --unknown PATH` fits a coating to a measured one, `sweep SWEEP.toml` solves a design sweep;
+//! with no subcommand the embedded default scene is solved.
 
 mod coefficients;
 mod fretting;
 pub mod parse;
+pub mod query;
 mod scene;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 
 pub use coefficients::{coefficient_table, coefficients, CoefficientsArgs};
+pub use coefficients::{NormalJson, SlipJson, TangentialJson};
 pub use fretting::{FrettingArgs, FrettingJson};
 pub use scene::{default_run, fit, indent, solve, FitArgs, IndentArgs, SolveArgs};
+pub use sweep::{sweep, SweepArgs};
 
 /// command line.
 #[derive(Debug, Parser)]
@@ -43,6 +47,9 @@ pub enum Command {
     /// fit one unknown of a scene (a coating's modulus or thickness, a substrate's modulus) to
     /// a measured depth-load curve.
     Fit(FitArgs),
+    /// solve a sweep: a scene whose values may be ranges or lists, every design of the
+    /// product on all cores, one CSV row per design.
+    Sweep(SweepArgs),
 }
 
 /// runs a parsed command line, returning the text to print.
@@ -52,6 +59,7 @@ pub fn run(cli: &Cli) -> crate::Result<String> {
         Some(Command::Solve(args)) => solve(args),
         Some(Command::Indent(args)) => indent(args),
         Some(Command::Fit(args)) => fit(args),
+        Some(Command::Sweep(args)) => sweep(args),
         None => default_run(),
     }
 }
