@@ -303,3 +303,81 @@ fn the_command_writes_the_csv_and_the_design_map_and_refuses_bad_options() {
     assert_eq!(std::fs::read_to_string(dir.join("bad.csv")).unwrap().lines().count(), 13);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// a JSON value of `solve --json` flattened by the documented rule, as `(column, value)`.
+fn json_cells(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, serde_json::Value)>) {
+    let key = |k: &str| if prefix.is_empty() { k.to_string() } else { format!("{prefix}.{k}") };
+    match v {
+        serde_json::Value::Object(m) => m.iter().for_each(|(k, x)| json_cells(&key(k), x, out)),
+        serde_json::Value::Array(a) if !a.is_empty() && a.iter().all(|x| x.is_number()) => a
+            .iter()
+            .enumerate()
+            .for_each(|(i, x)| out.push((key(&(i + 1).to_string()), x.clone()))),
+        _ => out.push((prefix.to_string(), v.clone())),
+    }
+}
+
+#[test]
+fn the_csv_rows_of_an_invalid_region_carry_errors_and_the_rest_equal_solve_json() {
+    let dir = tmp("region");
+    // poisson_ratio 0.7 is outside (-1, 0.5): that half of the product must fail alone
+    let text = MAP
+        .replace("poisson_ratio = 0.25", "poisson_ratio = { values = [0.25, 0.7] }")
+        .replace("[250e9, 450e9]", "450e9")
+        .replace("steps = 3", "steps = 2")
+        + "tangential = 5.0\nfriction = 0.3\n";
+    std::fs::write(dir.join("region.toml"), &text).unwrap();
+    let (code, out, err) = cli(&["sweep", "region.toml", "--out", "region.csv", "--threads", "2"], &dir);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("(4 designs, 2 failed)"), "{out}");
+    let mut reader = csv::Reader::from_path(dir.join("region.csv")).unwrap();
+    let header: Vec<String> = reader.headers().unwrap().iter().map(str::to_string).collect();
+    let col = |name: &str| header.iter().position(|c| c == name).unwrap_or_else(|| panic!("{name}: {header:?}"));
+    let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
+    assert_eq!(rows.len(), 4);
+    let mut compared = 0;
+    for (d, row) in rows.iter().enumerate() {
+        assert_eq!(&row[col("design")], d.to_string().as_str(), "stable order");
+        let nu: f64 = row[col("coating.poisson_ratio")].parse().unwrap();
+        let h: f64 = row[col("coating.thickness")].parse().unwrap();
+        let error = &row[col("error")];
+        if nu > 0.5 {
+            assert!(error.contains("coating.poisson_ratio") && error.contains("0.7") && error.contains("(-1, 0.5)"), "{error}");
+            // a failed design: every output empty
+            for (j, c) in header.iter().enumerate() {
+                if !["design", "coating.thickness", "coating.poisson_ratio", "error"].contains(&c.as_str()) {
+                    assert_eq!(&row[j], "", "design {d} column {c}");
+                }
+            }
+            continue;
+        }
+        assert_eq!(error, "", "design {d}");
+        // the same design written as a plain scene and solved by `solve --json`
+        let scene = scene(h, 450e9, nu, "normal = 50.0\ntangential = 5.0\nfriction = 0.3");
+        std::fs::write(dir.join("one.toml"), scene).unwrap();
+        let (code, json, err) = cli(&["solve", "one.toml", "--json"], &dir);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+        let mut cells = Vec::new();
+        json_cells("", &v, &mut cells);
+        for (k, x) in cells {
+            let got = &row[col(&k)];
+            match x {
+                serde_json::Value::Number(n) => {
+                    let want = n.as_f64().unwrap();
+                    let g: f64 = got.parse().unwrap_or_else(|_| panic!("design {d} {k}: {got:?}"));
+                    // round-trip text: the very same f64
+                    assert_eq!(g.to_bits(), want.to_bits(), "design {d} {k}: {g} vs {want}");
+                    assert!(g.is_finite());
+                }
+                serde_json::Value::Bool(b) => assert_eq!(got, b.to_string().as_str(), "{k}"),
+                serde_json::Value::String(s) => assert_eq!(got, s.as_str(), "{k}"),
+                serde_json::Value::Null => assert_eq!(got, "", "{k}"),
+                other => assert_eq!(serde_json::from_str::<serde_json::Value>(got).unwrap(), other, "{k}"),
+            }
+        }
+        compared += 1;
+    }
+    assert_eq!(compared, 2);
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -7,7 +7,7 @@ use std::collections::HashMap;
 
 use coated_contact::cli::query;
 use coated_contact::cli::{FrettingJson, NormalJson, SlipJson, TangentialJson};
-use coated_contact::materials::{check_non_negative, check_poisson, NU_RANGE};
+use coated_contact::materials::{check_mu_ratio, check_poisson, NU_RANGE};
 use coated_contact::normal::Method;
 use coated_contact::slip::{Approximation, SlipProblem};
 use coated_contact::{CoatedHalfSpace, Error, Result};
@@ -106,7 +106,7 @@ impl Inputs {
 /// the coated half-space of a design; `nu0` is checked whenever given (as `--nu0` is) and
 /// needed unless `mu_ratio` is 0.
 fn materials(d: &Design) -> Result<CoatedHalfSpace> {
-    let mu_ratio = check_non_negative("mu_ratio", d.need("mu_ratio")?)?;
+    let mu_ratio = check_mu_ratio("mu_ratio", d.need("mu_ratio")?)?;
     let nu1 = check_poisson("nu1", d.need("nu1")?)?;
     let nu0 = match d.get("nu0") {
         Some(v) => check_poisson("nu0", v)?,
