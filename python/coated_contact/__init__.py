@@ -48,6 +48,7 @@ __all__ = [
     "sweep_axes",
     "concat_tables",
     "read_sweep_csv",
+    "write_sweep_csv",
     "Elastic",
     "Coating",
     "Body",
@@ -537,3 +538,52 @@ def read_sweep_csv(path_or_text: Union[str, "_os.PathLike[str]"]) -> Dict[str, l
         for k, v in zip(header, row):
             cols[k].append(_cell(v))
     return cols
+
+
+def _number_text(x: float) -> str:
+    """``x`` as ``coated-contact sweep`` writes it (Rust's shortest round-trip text): plain
+    from 1e-4 up to 1e16 (``23``, ``0.000115``), else ``d.ddde-6``."""
+    import decimal
+
+    if x == 0.0:
+        return "-0" if str(x).startswith("-") else "0"
+    d = decimal.Decimal(repr(x))
+    if 1e-4 <= abs(x) < 1e16:
+        t = format(d, "f")
+        if "." in t:
+            t = t.rstrip("0").rstrip(".")
+        return t
+    sign, digits, exp = d.as_tuple()
+    ds = "".join(map(str, digits)).rstrip("0") or "0"
+    e = d.adjusted()
+    mant = ds[0] + ("." + ds[1:] if len(ds) > 1 else "")
+    return ("-" if sign else "") + f"{mant}e{e}"
+
+
+def _cell_text(v: Any) -> str:
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return _number_text(v)
+    return str(v)
+
+
+def write_sweep_csv(table: Mapping[str, Sequence[Any]], path: Union[str, "_os.PathLike[str]"]) -> None:
+    """Writes a table of :func:`sweep` (or :func:`concat_tables`) as the CSV ``coated-contact
+    sweep`` writes, byte for byte: the whole file is written beside ``path`` and then renamed,
+    so no partial file is ever left under that name."""
+    cols = list(table)
+    path = _os.fspath(path)
+    tmp = f"{path}.partial-{_os.getpid()}"
+    try:
+        with open(tmp, "w", newline="", encoding="utf-8") as f:
+            w = _csv.writer(f, lineterminator="\n")
+            w.writerow(cols)
+            for i in range(len(table[cols[0]]) if cols else 0):
+                w.writerow([_cell_text(table[c][i]) for c in cols])
+        _os.replace(tmp, path)
+    finally:
+        if _os.path.exists(tmp):
+            _os.remove(tmp)
