@@ -88,7 +88,7 @@ def fretting(
     """keys: cycle_amplitude, approximation (str), energy_per_cycle, displacement_amplitude,
     reversal_stiffness, secant_stiffness, stick_ratio, error_estimate."""
 
-def solve(scene: Union[Scene, Pair], out_dir: Optional[PathLike] = ...) -> Dict[str, Any]:
+def solve(scene: Scene, out_dir: Optional[PathLike] = ...) -> Dict[str, Any]:
     """the dict of `solve --json` (SI units)."""
 
 def check_scene(scene: Scene) -> None: ...
@@ -104,6 +104,8 @@ def sweep(
 
 def concat_tables(tables: Iterable[Mapping[str, Sequence[Any]]]) -> Dict[str, list]: ...
 def read_sweep_csv(path_or_text: PathLike) -> Dict[str, list]: ...
+def write_sweep_csv(table: Mapping[str, Sequence[Any]], path: PathLike) -> None:
+    """the CSV of `coated-contact sweep`, byte for byte, written whole then renamed."""
 def _query_timed(
     name: str,
     *,
