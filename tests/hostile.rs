@@ -226,7 +226,7 @@ fn hostile_scenes() {
         ("tolerance 1e-10", SCENE.to_string() + "[solver]\ntolerance = 1e-10\n", Solved),
     ];
     for (name, text, expect) in cases {
-        let p = scene_file(&name.replace(' ', "_").replace('/', "_"), &text);
+        let p = scene_file(&name.replace([' ', '/'], "_"), &text);
         check(name, solve(p, &[]), expect);
     }
 }

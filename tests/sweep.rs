@@ -279,7 +279,7 @@ fn the_command_writes_the_csv_and_the_design_map_and_refuses_bad_options() {
     assert!(lines[1].starts_with("0,1e-5,250000000000,"), "{}", lines[1]);
     let svg = std::fs::read_to_string(dir.join("out/map.svg")).unwrap();
     assert!(svg.contains("peak_pressure over coating.thickness and coating.youngs_modulus"));
-    assert_eq!(svg.matches("<rect").count() >= 6, true);
+    assert!(svg.matches("<rect").count() >= 6);
     // without --out the table is the standard output, the same bytes
     let (code, out, _) = cli(&["sweep", "map.toml", "--threads", "1"], &dir);
     assert_eq!(code, 0);

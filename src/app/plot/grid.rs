@@ -38,7 +38,8 @@ pub struct GridMap<'a> {
 /// the cell edges of grid values `v` (sorted) in the drawn coordinate: midway between
 /// neighbours (in log10 for a log axis), the outer cells as wide as their neighbours.
 fn edges(v: &[f64], scale: Scale) -> Vec<f64> {
-    let (to, from): (fn(f64) -> f64, fn(f64) -> f64) = match scale {
+    type Map = fn(f64) -> f64;
+    let (to, from): (Map, Map) = match scale {
         Scale::Linear => (|x| x, |x| x),
         Scale::Log10 => (f64::log10, |x| 10f64.powf(x)),
     };
