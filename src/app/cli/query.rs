@@ -1,7 +1,9 @@
 //! the dimensionless queries of `coefficients`, one function per query, each returning its
-//! JSON member: the command line and the Python package (`python/`) answer through these, so
-//! their keys and values are the same for the same inputs. Inputs are checked here with the
-//! names the Python package uses (`mu_ratio`, `a_over_h`, ...); clap checks the options first.
+//! JSON member: the Python package (`python/`) answers through these. They make the same
+//! library calls as `coefficients` (kept beside it rather than moved out of it while that
+//! file is being changed elsewhere), so keys and values are the same for the same inputs,
+//! which `python/tests` checks against the binary. Inputs are checked here with the names the
+//! Python package uses (`mu_ratio`, `a_over_h`, ...).
 
 use super::coefficients::{NormalJson, SlipJson, TangentialJson};
 use super::fretting::{FrettingArgs, FrettingJson};
