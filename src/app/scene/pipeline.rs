@@ -270,7 +270,8 @@ fn check_thin_enough(scene: &Scene, scales: &ContactScales) -> Result<()> {
             scene.normal_load,
             &format!(
                 "a load whose contact stays small against the effective radius: even the stiffer \
-                 of the two Hertz bounds gives a/R = {a_over_r:.3e}, beyond the theory's {}",
+                 of the two Hertz bounds gives a/R = {a_over_r:.3e}, beyond the theory's {} \
+                 ([solver] allow_large_contact = true solves it anyway, with a warning)",
                 super::schema::LARGE_CONTACT
             ),
         ));
