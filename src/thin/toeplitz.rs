@@ -718,7 +718,8 @@ mod tests {
                         let x = d as f64 + 0.9 * (oa - ob);
                         let even = 1.0 / (1.0 + x * x);
                         let k = if kp > 0.0 { even } else { x * even };
-                        (if d == 0 && a == b && outs == ins { 4.0 } else { 0.0 }) + k
+                        // a diagonal shift only where the parity allows it (B_0(a, a) = p B_0(a', a'))
+                        (if d == 0 && a == b && outs == ins && kp > 0.0 { 4.0 } else { 0.0 }) + k
                     };
                     let op = BlockToeplitz::new(p, outs, ins, kp, &plans, |d, a, b| {
                         e(d as i64, a, b)
