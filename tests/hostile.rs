@@ -160,6 +160,11 @@ fn hostile_query_values() {
         ("subsurface sliding", vec!["--subsurface", "--sliding-friction", "0.5"], Solved),
         ("subsurface sliding 0", vec!["--subsurface", "--sliding-friction", "0"], Solved),
         ("subsurface micro-slip", vec!["--subsurface", "--stick-ratio", "0.5", "--sliding-friction", "0.3"], Solved),
+        // a stiff micro-slip target below the noise of a coating 1e3 times stiffer than its
+        // substrate (fast route at a/H = 30): once refined for 20 minutes and 4.8 GB
+        ("slip below its noise", vec!["--mu-ratio", "1e3", "--nu0", "0.3", "--nu1", "0.25", "--a-over-h", "30", "--stick-ratio", "0.5", "--approx", "stiff", "--tolerance", "1e-10"], Refused("stalls")),
+        ("subsurface exact", vec!["--subsurface", "--load-ratio", "0.5", "--approx", "exact"], Refused("--approx")),
+        ("subsurface load ratio", vec!["--subsurface", "--load-ratio", "0.5", "--approx", "stiff"], Solved),
         ("subsurface sliding NaN", vec!["--subsurface", "--sliding-friction", "NaN"], Refused("--sliding-friction")),
         ("subsurface sliding -1", vec!["--subsurface", "--sliding-friction", "-1"], Refused("--sliding-friction")),
         ("subsurface sliding inf", vec!["--subsurface", "--sliding-friction", "inf"], Refused("--sliding-friction")),

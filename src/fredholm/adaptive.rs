@@ -11,7 +11,11 @@
 //! below a rounding floor the change is noise: the estimate is $\max(\text{change},
 //! \text{floor})$, with the floor of each solver measured in the cost study
 //! (`figures/accuracy_vs_time.csv`), and a change that stalls near the floor ends the loop with
-//! an error that says the target is below what the case attains.
+//! an error that says the target is below what the case attains. A change that has not
+//! fallen below its smallest value for [`STALL_LEVELS`] refinements in a row (3.4 times the
+//! resolution: geometric convergence would have divided it by far more) ends the loop the same
+//! way, wherever the floor is thought to be: noise above the floor (an ill-conditioned case)
+//! must not refine on until the resolution limit.
 
 use crate::error::{Error, Result};
 
@@ -35,6 +39,9 @@ pub struct Accepted<L> {
     /// $\max(\text{change}, \text{floor})$.
     pub estimate: f64,
 }
+
+/// refinements without a new smallest change after which the loop reports a stall.
+pub const STALL_LEVELS: usize = 3;
 
 /// the target accuracy must be a positive finite number.
 pub fn check_tolerance(tolerance: f64) -> Result<f64> {
@@ -65,6 +72,9 @@ pub fn refine<L>(
     let mut n = start.max(2);
     let mut current = level(n)?;
     let mut previous: Option<f64> = None;
+    // the smallest change so far, its resolution, and the levels since
+    let mut best: Option<(f64, usize)> = None;
+    let mut since_best = 0usize;
     loop {
         let m = next_resolution(n);
         if m > n_max {
@@ -110,6 +120,26 @@ pub fn refine<L>(
                     ));
                 }
             }
+            match best {
+                Some((b, _)) if d >= b => since_best += 1,
+                _ => {
+                    best = Some((d, n));
+                    since_best = 0;
+                }
+            }
+            if since_best >= STALL_LEVELS {
+                let (b, bn) = best.unwrap_or((d, n));
+                return Err(Error::not_converged(
+                    what,
+                    format!(
+                        "the change between resolutions stalls at {d:.1e}: no smaller than its \
+                         best {b:.1e} (resolution {bn}) for {STALL_LEVELS} refinements, so the \
+                         target {tolerance:.0e} is below what this case attains (rounding or \
+                         conditioning); relax the tolerance to about {:.0e}",
+                        10.0 * b
+                    ),
+                ));
+            }
             previous = Some(d);
         }
         current = finer;
@@ -151,6 +181,24 @@ mod tests {
         )
         .unwrap_err();
         assert!(e.to_string().contains("stalls"), "{e}");
+        // noise far above the stated floor: refused after STALL_LEVELS refinements without a
+        // new smallest change, not refined up to the limit
+        let calls = std::cell::Cell::new(0usize);
+        let e = refine(
+            "noisy model",
+            4,
+            1_000_000,
+            1e-12,
+            1e-16,
+            |n| {
+                calls.set(calls.get() + 1);
+                Ok(1.0 + 0.5f64.powi(n as i32) + 1e-9 * (n as f64).sin())
+            },
+            |a, b| Ok((*a - *b).abs() / b.abs()),
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("stalls"), "{e}");
+        assert!(calls.get() < 30, "{} levels", calls.get());
         assert!(check_tolerance(0.0).is_err() && check_tolerance(f64::NAN).is_err());
     }
 

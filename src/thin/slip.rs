@@ -420,7 +420,7 @@ impl FastSlipProblem {
             tolerance,
             crate::slip::rounding_floor(lambda, gamma),
             |k| self.level(gamma, approximation, k, tolerance),
-            |a: &mut Level, b: &mut Level| Ok(output_change(a.outputs, b.outputs, approximation)),
+            |a: &mut Level, b: &mut Level| Ok(fast_output_change(a.outputs, b.outputs, approximation)),
         )?;
         let l = acc.level;
         let estimate = acc.estimate;
@@ -742,11 +742,15 @@ impl FastSlipProblem {
         // int_0^gamma Psi1/tau^2: Psi1(0) = 0, so the first panel is int (p - p(0))/tau^2 of
         // its even interpolant (the plain rule there grew like Psi1's rounding at the first
         // node over its square: the centre shear drifted by 1e-6 per level at Gamma = 1e3)
+        // and the other stick panels with the same p(0) removed: Psi1's discrete value at 0 is
+        // not 0 but the kernels' error (about 1e-10 on an elastic substrate, whose far field
+        // is long), and int_h^gamma p(0)/tau^2 = p(0)(1/h - 1/gamma) grew like 1/h: at
+        // Gamma = 2 the centre shear drifted by 1.5e-7, 2.1e-7, 3.2e-7 .. per level at a/H = 1e3
         let i_psi = if stiff {
-            let (ci, jump) = centre_integral(&u, &y[..m])?;
+            let (ci, jump, p0) = centre_integral(&u, &y[..m])?;
             2.0 * ((ci - jump) / h
                 + (m..ns)
-                    .map(|j| w[j] * y[j] / (sigma[j] * sigma[j]))
+                    .map(|j| w[j] * (y[j] - p0) / (sigma[j] * sigma[j]))
                     .sum::<f64>())
                 + psi_g / gamma
         } else {
@@ -761,6 +765,21 @@ impl FastSlipProblem {
             nodes: ns,
             iterations,
         })
+    }
+}
+
+/// the change that estimates a level's error: [`output_change`], except that in the stiff
+/// approximation the centre shear's change counts three times. Its term
+/// $\int_0^\gamma\Psi_1/\tau^2$ carries the kernels' error in $\Psi_1$ near 0 divided by the
+/// panel width, which the level's own $p(0)$ removes only to first order: there it converges
+/// like $h$, and the change from $h$ to $h/1.5$ is a third of the error (measured: the plain
+/// change was half the true error at $\Gamma = 2$, a/H = 300, c/a = 0.2).
+fn fast_output_change(a: [f64; 4], b: [f64; 4], approximation: Approximation) -> f64 {
+    let d = output_change(a, b, approximation);
+    if approximation == Approximation::Stiff {
+        d.max(3.0 * (a[2] - b[2]).abs() / b[2].abs().max(1e-300))
+    } else {
+        d
     }
 }
 
@@ -791,8 +810,9 @@ fn differentiation_matrix(offsets: &[f64], weights: &[f64], h: f64) -> Vec<f64> 
 
 /// $\int_0^1 p'(u)/u\,du$ and $p(1) - p(0)$ for the even polynomial $p = \sum_{k<m}c_kP_{2k}$
 /// through the values `v` at the points `u` of $(0, 1)$ (so that
-/// $\int_0^1 (p - p(0))/u^2\,du = \int_0^1 p'/u\,du - p(1) + p(0)$ without cancellation).
-fn centre_integral(u: &[f64], v: &[f64]) -> Result<(f64, f64)> {
+/// $\int_0^1 (p - p(0))/u^2\,du = \int_0^1 p'/u\,du - p(1) + p(0)$ without cancellation),
+/// and $p(0)$.
+fn centre_integral(u: &[f64], v: &[f64]) -> Result<(f64, f64, f64)> {
     let m = u.len();
     let even = |x: f64| -> (Vec<f64>, Vec<f64>) {
         let (mut p, mut d) = (vec![0.0; 2 * m], vec![0.0; 2 * m]);
@@ -847,7 +867,7 @@ fn centre_integral(u: &[f64], v: &[f64]) -> Result<(f64, f64)> {
         pk0 *= -((2 * k + 1) as f64) / ((2 * k + 2) as f64);
     }
     let p1: f64 = c.iter().sum();
-    Ok((total, p1 - p0))
+    Ok((total, p1 - p0, p0))
 }
 
 /// a Nystrom row pair at one $\sigma$: the coefficients of the stick unknowns and the annulus
