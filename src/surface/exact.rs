@@ -103,7 +103,7 @@ impl SlipGrids {
             return Err(Error::invalid(
                 "pair",
                 "dissimilar bodies",
-                "two identical bodies (the coupled problem of a dissimilar pair is solved by surface::coupled)",
+                "two identical bodies (the exact micro-slip of a dissimilar pair, with its normal-tangential coupling, is not implemented: the approximations with Goodman's uncoupling answer it)",
             ));
         };
         let body = paper_body(m, normal.a_over_h)?;

@@ -244,12 +244,16 @@ fn approximation_hint(scene: &Scene) -> Option<String> {
     match scene.approximation {
         Approximation::Soft if !gammas.is_empty() && stiffer => Some(
             "the coating is stiffer than its substrate (mu1/mu0 > 1): the paper finds the stiff \
-             approximation to be the bounding one there (load.approximation = \"stiff\")"
+             approximation to be the bounding one there (load.approximation = \"stiff\"); the exact \
+             solution finds the stiff one the closer for hard coatings (approximation = \"exact\" \
+             computes it for identical bodies; REPORT.md)"
                 .into(),
         ),
         Approximation::Stiff if !gammas.is_empty() && softer => Some(
             "the coating is softer than its substrate (mu1/mu0 < 1): the paper finds the soft \
-             approximation to be the bounding one there (load.approximation = \"soft\")"
+             approximation to be the bounding one there (load.approximation = \"soft\"); the exact \
+             solution lies between the two there at a/H = 5 (approximation = \"exact\" computes \
+             it for identical bodies; REPORT.md)"
                 .into(),
         ),
         _ => None,
