@@ -238,8 +238,8 @@ fn thin_layer_asymptotics_at_1e3_and_1e4() {
                         ));
                     }
                 }
-                for j in 0..3 {
-                    let ratio = dev[0][j] / dev[1][j];
+                for (j, (d0, d1)) in dev[0].iter().zip(&dev[1]).enumerate() {
+                    let ratio = d0 / d1;
                     println!(
                         "    output {j}: deviation falls by {ratio:.2} (accepted {lo} .. {hi})"
                     );
@@ -247,7 +247,7 @@ fn thin_layer_asymptotics_at_1e3_and_1e4() {
                         failures.push(format!(
                             "Gamma {} c/a {g} {ap:?} output {j}: deviation {:.2e} -> {:.2e}, falls \
                              by {ratio:.2}, outside {lo} .. {hi}",
-                            m.mu_ratio, dev[0][j], dev[1][j]
+                            m.mu_ratio, d0, d1
                         ));
                     }
                 }

@@ -329,7 +329,9 @@ def slip(
     Returns the keys of the CLI's ``slip`` member: ``stick_ratio``, ``approximation`` (str),
     ``px_over_f_pz`` = P_x/(f P_z), ``delta_mu1_a_over_px`` = Delta mu1 a / P_x (one body),
     ``center_symmetric_shear`` = (1/2)[tau_zr - tau_ztheta] at r = 0 over P_x/(pi a^2),
-    ``delta_over_f`` (0 for soft), ``error_estimate``. All dimensionless.
+    ``delta_over_f`` (0 for soft), ``error_estimate`` (all dimensionless), ``stick_aspect``
+    (1: the approximations' stick zone is a circle), ``nodes`` (stick-circle nodes of the
+    returned level) and ``route`` (str: the dense or the fast thin-coating solver).
     """
     return query(
         "slip",

@@ -70,8 +70,9 @@ def slip(
     threads: Optional[int] = ...,
     on_error: OnError = ...,
 ) -> Dict[str, np.ndarray]:
-    """keys: stick_ratio, approximation (str), px_over_f_pz, delta_mu1_a_over_px,
-    center_symmetric_shear, delta_over_f, error_estimate."""
+    """keys: stick_ratio, stick_aspect (1 for the approximations), approximation (str),
+    px_over_f_pz, delta_mu1_a_over_px, center_symmetric_shear, delta_over_f, error_estimate
+    (float64), nodes (int64), route (str)."""
 
 def fretting(
     mu_ratio: ArrayLike,

@@ -212,14 +212,19 @@ pub static QUERIES: &[Query] = &[
         optional: &["nu0"],
         options: &["approximation"],
         template: || {
+            // the keys of the approximations' member (no `grid`: that is the exact solution's)
             json(SlipJson {
                 stick_ratio: 0.0,
+                stick_aspect: 0.0,
                 approximation: "",
                 px_over_f_pz: 0.0,
                 delta_mu1_a_over_px: 0.0,
                 center_symmetric_shear: 0.0,
-                delta_over_f: 0.0,
+                delta_over_f: Some(0.0),
                 error_estimate: 0.0,
+                grid: None,
+                nodes: Some(0),
+                route: String::new(),
             })
             .unwrap_or(Value::Null)
         },

@@ -53,10 +53,11 @@ def test_slip_equals_the_cli_stick_ratio(cli, approx):
     assert s["px_over_f_pz"].shape == (3,)
     for i, c in enumerate(ratios):
         j = cli.json(_args(2.0, 0.3, 0.28, 1.5) + ["--stick-ratio", repr(float(c)), "--approx", approx])
-        for k in ("stick_ratio", "px_over_f_pz", "delta_mu1_a_over_px", "center_symmetric_shear",
-                  "delta_over_f", "error_estimate"):
+        for k in ("stick_ratio", "stick_aspect", "px_over_f_pz", "delta_mu1_a_over_px",
+                  "center_symmetric_shear", "delta_over_f", "error_estimate", "nodes"):
             assert s[k][i] == j["slip"][k], (c, k)
-        assert s["approximation"][i] == j["slip"]["approximation"]
+        for k in ("approximation", "route"):
+            assert str(s[k][i]) == j["slip"][k], (c, k)
 
 
 def test_arrays_broadcast_and_each_design_is_its_scalar_call():

@@ -17,6 +17,7 @@
 //!   operator applied to the annulus shapes, plus the end panel by blocks);
 //! * (42a,b) are the Nystrom interpolants of the two equations at the panel boundary
 //!   $\sigma = \gamma$, direct sums over all nodes.
+//!
 //! The bordered system (stiff: $2n + 2$ unknowns; soft: $X_1$ and $f$, $n + 1$) is solved by
 //! GMRES, right-preconditioned by the block LU factorisation whose leading block is the
 //! circulant inverse (the exact inverse of the bordered system when the circulant is the
@@ -198,7 +199,8 @@ fn cholesky(a: &[f64], n: usize) -> Option<Vec<f64>> {
         for j in 0..=i {
             let s: f64 = a[i * n + j] - (0..j).map(|k| l[i * n + k] * l[j * n + k]).sum::<f64>();
             if i == j {
-                if !(s > 0.0) {
+                // a NaN fails too
+                if s.is_nan() || s <= 0.0 {
                     return None;
                 }
                 l[i * n + i] = s.sqrt();

@@ -384,8 +384,8 @@ impl BlockToeplitz {
         };
         for j in 0..nf {
             let w = x.parity * self.phase[j];
-            for b in 0..hi {
-                xj[b] = x.data[b * nf + j];
+            for (b, v) in xj.iter_mut().enumerate().take(hi) {
+                *v = x.data[b * nf + j];
             }
             for b in hi..ins {
                 xj[b] = w * xj[ins - 1 - b].conj();

@@ -236,6 +236,11 @@ impl SlipJsonValues {
     }
 }
 
+/// the `slip` member of a solution of the approximations, solved by `route`.
+pub(super) fn slip_json(r: &crate::slip::SlipSolution, route: String) -> SlipJson {
+    from_model(r, route).json()
+}
+
 fn from_model(r: &crate::slip::SlipSolution, route: String) -> SlipJsonValues {
     SlipJsonValues {
         stick_ratio: r.stick_ratio,

@@ -154,19 +154,7 @@ pub fn slip_of(problem: &SlipProblem, stick_ratio: f64, approximation: Approxima
     for v in [r.px_over_f_pz, r.delta_mu1_a_over_px, r.center_symmetric_shear] {
         finite_check("micro-slip output", v)?;
     }
-    Ok(SlipJson {
-        stick_ratio: r.stick_ratio,
-        stick_aspect: 1.0,
-        approximation: r.approximation.name(),
-        px_over_f_pz: r.px_over_f_pz,
-        delta_mu1_a_over_px: r.delta_mu1_a_over_px,
-        center_symmetric_shear: r.center_symmetric_shear,
-        delta_over_f: Some(r.delta_over_f),
-        error_estimate: r.error_estimate,
-        grid: None,
-        nodes: Some(r.nodes),
-        route: problem.plan().name.clone(),
-    })
+    Ok(super::coefficients::slip_json(&r, problem.plan().name.clone()))
 }
 
 /// the `fretting` member: the cycle between $\pm Q^*$, `cycle_amplitude` $= Q^*/(fP_z)$.
