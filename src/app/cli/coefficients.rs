@@ -202,47 +202,9 @@ fn finite_check(name: &str, v: f64) -> Result<f64> {
     }
 }
 
-/// the micro-slip answer of `--stick-ratio` or `--load-ratio`, in the JSON member's terms.
-#[derive(Debug, Clone)]
-struct SlipJsonValues {
-    stick_ratio: f64,
-    stick_aspect: f64,
-    approximation: &'static str,
-    px_over_f_pz: f64,
-    delta_mu1_a_over_px: f64,
-    center_symmetric_shear: f64,
-    delta_over_f: Option<f64>,
-    error_estimate: f64,
-    grid: Option<usize>,
-    nodes: Option<usize>,
-    route: String,
-}
-
-impl SlipJsonValues {
-    fn json(&self) -> SlipJson {
-        SlipJson {
-            stick_ratio: self.stick_ratio,
-            stick_aspect: self.stick_aspect,
-            approximation: self.approximation,
-            px_over_f_pz: self.px_over_f_pz,
-            delta_mu1_a_over_px: self.delta_mu1_a_over_px,
-            center_symmetric_shear: self.center_symmetric_shear,
-            delta_over_f: self.delta_over_f,
-            error_estimate: self.error_estimate,
-            grid: self.grid,
-            nodes: self.nodes,
-            route: self.route.clone(),
-        }
-    }
-}
-
 /// the `slip` member of a solution of the approximations, solved by `route`.
 pub(super) fn slip_json(r: &crate::slip::SlipSolution, route: String) -> SlipJson {
-    from_model(r, route).json()
-}
-
-fn from_model(r: &crate::slip::SlipSolution, route: String) -> SlipJsonValues {
-    SlipJsonValues {
+    SlipJson {
         stick_ratio: r.stick_ratio,
         stick_aspect: 1.0,
         approximation: r.approximation.name(),
@@ -264,7 +226,7 @@ fn slip_answer(
     materials: CoatedHalfSpace,
     a_over_h: f64,
     tolerance: f64,
-) -> Result<Option<SlipJsonValues>> {
+) -> Result<Option<SlipJson>> {
     let o = Accuracy::with_tolerance(tolerance.max(1e-12));
     let values = match (args.stick_ratio, args.load_ratio, args.approx.model()) {
         (None, None, None) => {
@@ -284,12 +246,12 @@ fn slip_answer(
         }
         (Some(c), _, Some(ap)) => {
             let problem = SlipProblem::new(materials, a_over_h, &o)?;
-            from_model(&problem.solve(c, ap)?, problem.plan().name.clone())
+            slip_json(&problem.solve(c, ap)?, problem.plan().name.clone())
         }
         (None, Some(q), Some(ap)) => {
             let problem = SlipProblem::new(materials, a_over_h, &o)?;
             match problem.stick_ratio_for_load(q, ap)? {
-                LoadState::PartialSlip(r) => from_model(&r, problem.plan().name.clone()),
+                LoadState::PartialSlip(r) => slip_json(&r, problem.plan().name.clone()),
                 LoadState::GrossSliding => {
                     return Err(Error::invalid(
                         "--load-ratio",
@@ -307,7 +269,7 @@ fn slip_answer(
                 ..Refinement::default()
             };
             let (e, _) = grids.refine(q, &refinement)?;
-            SlipJsonValues {
+            SlipJson {
                 stick_ratio: e.stick_ratio,
                 stick_aspect: e.stick_aspect,
                 approximation: "exact",
@@ -480,7 +442,7 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 nodes: t.nodes,
                 route: route.clone(),
             }),
-            slip: slip.as_ref().map(|r| r.json()),
+            slip,
             subsurface,
             fretting,
         };

@@ -10,6 +10,9 @@
 //!   $P_x/P_z = f\,[P_x/(fP_z)]$, $P_x/(fP_z)$ the slip solution's and $f$ the friction
 //!   coefficient: `--sliding-friction F` when given (the annulus then slides with $q = Fp$),
 //!   else $f = 1$ (the stresses of the shear part are then per unit friction coefficient);
+//! * `--load-ratio Q` (soft or stiff): as `--stick-ratio` at the stick ratio the
+//!   approximation's load control finds for $P_x/(fP_z) = Q$ (exact is refused: its traction
+//!   lives on a grid);
 //! * `--sliding-friction F` alone: the fully sliding shear $Fp$ along $+x$ ($P_x = FP_z$);
 //! * `--tangential` alone: refused. The no-slip shear is the limit of micro-slip at
 //!   $P_x/(fP_z) \to 0$, where its share of the load vanishes; at a finite load ratio it is
