@@ -7,8 +7,8 @@ use std::hint::black_box;
 
 use coated_contact::kernels::LayeredBody;
 use coated_contact::normal::solve_normal;
-use coated_contact::reproduction::normal_table;
 use coated_contact::normal::Method;
+use coated_contact::reproduction::normal_table;
 use coated_contact::transform::CosineTransform;
 use coated_contact::{CoatedHalfSpace, Solver};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};

@@ -26,7 +26,10 @@ fn one_solve(c: &mut Criterion) {
     let (dissimilar, _) = PairCompliance::of(&parse_scene(PAIR).unwrap().pair).unwrap();
     let mut g = c.benchmark_group("pair_normal_solve_cold");
     for lam in [1.0, 5.0] {
-        for (name, pair) in [("identical", &identical), ("two_coated_bodies", &dissimilar)] {
+        for (name, pair) in [
+            ("identical", &identical),
+            ("two_coated_bodies", &dissimilar),
+        ] {
             g.bench_with_input(BenchmarkId::new(name, lam), &lam, |b, &lam| {
                 b.iter(|| solve_normal(pair, black_box(lam), &Accuracy::default()).unwrap())
             });
@@ -47,8 +50,8 @@ fn curves(c: &mut Criterion) {
         .copied()
         .zip(loads_at_depths(&s, &depths).unwrap())
         .collect();
-    let start = parse_scene(&INDENTER.replace("youngs_modulus = 150e9", "youngs_modulus = 105e9"))
-        .unwrap();
+    let start =
+        parse_scene(&INDENTER.replace("youngs_modulus = 150e9", "youngs_modulus = 105e9")).unwrap();
     let u = Unknown::parse("body2.coating.youngs_modulus", &start).unwrap();
     let mut g = c.benchmark_group("fit");
     g.sample_size(10);

@@ -20,16 +20,12 @@ fn tangential(c: &mut Criterion) {
     g.sample_size(10);
     for lam in [1.0, 5.0] {
         g.bench_with_input(BenchmarkId::from_parameter(lam), &lam, |b, &lam| {
-            b.iter(|| {
-                solve_tangential(m, black_box(lam), &Accuracy::default()).unwrap()
-            })
+            b.iter(|| solve_tangential(m, black_box(lam), &Accuracy::default()).unwrap())
         });
     }
     g.finish();
     c.bench_function("table_3", |b| {
-        b.iter(|| {
-            black_box(tangential_table(&Accuracy::default()).unwrap())
-        })
+        b.iter(|| black_box(tangential_table(&Accuracy::default()).unwrap()))
     });
 }
 

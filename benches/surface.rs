@@ -67,9 +67,11 @@ fn bench(c: &mut Criterion) {
                     )
                 })
             });
-            group.bench_with_input(BenchmarkId::new(format!("partial_slip/{tag}"), n), &n, |b, _| {
-                b.iter(|| black_box(grids.solve(n, 0.5, None).unwrap()))
-            });
+            group.bench_with_input(
+                BenchmarkId::new(format!("partial_slip/{tag}"), n),
+                &n,
+                |b, _| b.iter(|| black_box(grids.solve(n, 0.5, None).unwrap())),
+            );
         }
         group.bench_function(format!("exact_micro_slip_1e-3/{tag}"), |b| {
             b.iter(|| black_box(grids.refine(0.6, &Refinement::default()).unwrap()))

@@ -10,7 +10,9 @@ use crate::error::Result;
 use crate::kernels::PairCompliance;
 use crate::normal::{solve_normal_galerkin_with, solve_normal_with, Method, NormalSolution};
 use crate::slip::SlipProblem;
-use crate::tangential::{solve_tangential_galerkin_with, solve_tangential_with, TangentialSolution};
+use crate::tangential::{
+    solve_tangential_galerkin_with, solve_tangential_with, TangentialSolution,
+};
 use crate::transform::TransformCache;
 
 /// solves to one [`Accuracy`], reusing the transforms it has built.
@@ -79,7 +81,12 @@ impl Solver {
         pair: impl Into<PairCompliance>,
         a_over_h: f64,
     ) -> Result<(crate::thin::route::NormalCoefficients, crate::thin::Plan)> {
-        crate::thin::route::normal_coefficients(&self.transforms, &pair.into(), a_over_h, &self.accuracy)
+        crate::thin::route::normal_coefficients(
+            &self.transforms,
+            &pair.into(),
+            a_over_h,
+            &self.accuracy,
+        )
     }
 
     /// the no-slip tangential compliance $C_x\mu^*a$ and its error estimate by the route the
@@ -89,7 +96,12 @@ impl Solver {
         pair: impl Into<PairCompliance>,
         a_over_h: f64,
     ) -> Result<(crate::thin::route::TangentialCompliance, crate::thin::Plan)> {
-        crate::thin::route::tangential_compliance(&self.transforms, &pair.into(), a_over_h, &self.accuracy)
+        crate::thin::route::tangential_compliance(
+            &self.transforms,
+            &pair.into(),
+            a_over_h,
+            &self.accuracy,
+        )
     }
 
     /// the micro-slip problem at $a/H$ (its normal solution and kernels, shared by every stick

@@ -405,8 +405,18 @@ fn load_ratio_with_the_approximations() {
         ("stiff", coated_contact::slip::Approximation::Stiff),
     ] {
         let v = coefficients_json(&[
-            "--mu-ratio", "2", "--nu1", "0.3", "--nu0", "0.28", "--a-over-h", "5",
-            "--load-ratio", "0.6", "--approx", ap,
+            "--mu-ratio",
+            "2",
+            "--nu1",
+            "0.3",
+            "--nu0",
+            "0.28",
+            "--a-over-h",
+            "5",
+            "--load-ratio",
+            "0.6",
+            "--approx",
+            ap,
         ]);
         let s = &v["slip"];
         let r = match p.stick_ratio_for_load(0.6, approximation).unwrap() {
@@ -426,7 +436,10 @@ fn load_ratio_with_the_approximations() {
         assert!(s["error_estimate"].as_f64().unwrap() < 1e-6);
         assert_eq!(s["approximation"].as_str(), Some(ap));
         assert!(s.get("grid").is_none(), "grid is for exact only");
-        assert!(v["tangential"]["compliance"].is_f64(), "--load-ratio implies --tangential");
+        assert!(
+            v["tangential"]["compliance"].is_f64(),
+            "--load-ratio implies --tangential"
+        );
     }
 }
 
@@ -436,8 +449,18 @@ fn load_ratio_with_the_approximations() {
 #[test]
 fn load_ratio_exact() {
     let v = coefficients_json(&[
-        "--mu-ratio", "1", "--nu1", "0", "--nu0", "0", "--a-over-h", "0", "--load-ratio", "0.5",
-        "--approx", "exact",
+        "--mu-ratio",
+        "1",
+        "--nu1",
+        "0",
+        "--nu0",
+        "0",
+        "--a-over-h",
+        "0",
+        "--load-ratio",
+        "0.5",
+        "--approx",
+        "exact",
     ]);
     let s = &v["slip"];
     assert_eq!(s["approximation"].as_str(), Some("exact"));
@@ -446,8 +469,14 @@ fn load_ratio_exact() {
         ("px_over_f_pz", 0.5),
         ("stick_ratio", g),
         ("stick_aspect", 1.0),
-        ("delta_mu1_a_over_px", coated_contact::limits::cattaneo_mindlin::displacement(0.0, g)),
-        ("center_symmetric_shear", coated_contact::limits::cattaneo_mindlin::centre_shear(g)),
+        (
+            "delta_mu1_a_over_px",
+            coated_contact::limits::cattaneo_mindlin::displacement(0.0, g),
+        ),
+        (
+            "center_symmetric_shear",
+            coated_contact::limits::cattaneo_mindlin::centre_shear(g),
+        ),
     ] {
         let got = s[k].as_f64().expect(k);
         assert!((got - x).abs() <= 1e-3 * x.abs(), "{k}: {got} vs {x}");
@@ -461,24 +490,41 @@ fn load_ratio_exact() {
 /// bad load ratios and combinations are refused naming the option and the range.
 #[test]
 fn load_ratio_refusals() {
-    let base = ["coefficients", "--mu-ratio", "0", "--nu1", "0.3", "--a-over-h", "1"];
+    let base = [
+        "coefficients",
+        "--mu-ratio",
+        "0",
+        "--nu1",
+        "0.3",
+        "--a-over-h",
+        "1",
+    ];
     for q in ["0", "1", "1.5", "-0.2", "x", "nan", "inf"] {
         let mut a = base.to_vec();
         a.extend(["--load-ratio", q]);
         let (code, _, err) = run(&a);
         assert_eq!(code, 2, "{q}");
-        assert!(err.contains("--load-ratio") && err.contains("between 0 and 1"), "{q}: {err}");
+        assert!(
+            err.contains("--load-ratio") && err.contains("between 0 and 1"),
+            "{q}: {err}"
+        );
     }
     let mut a = base.to_vec();
     a.extend(["--approx", "exact"]);
     let (code, _, err) = run(&a);
     assert_ne!(code, 0);
-    assert!(err.contains("--approx") && err.contains("--load-ratio"), "{err}");
+    assert!(
+        err.contains("--approx") && err.contains("--load-ratio"),
+        "{err}"
+    );
     let mut a = base.to_vec();
     a.extend(["--load-ratio", "0.5", "--stick-ratio", "0.5"]);
     let (code, _, err) = run(&a);
     assert_eq!(code, 2);
-    assert!(err.contains("--load-ratio") && err.contains("--stick-ratio"), "{err}");
+    assert!(
+        err.contains("--load-ratio") && err.contains("--stick-ratio"),
+        "{err}"
+    );
 }
 
 /// `--method surface`: the grid's coefficients and no-slip compliance against Nystrom (Table 2
@@ -486,7 +532,15 @@ fn load_ratio_refusals() {
 #[test]
 fn method_surface() {
     let args = [
-        "--mu-ratio", "2", "--nu1", "0.3", "--nu0", "0.28", "--a-over-h", "2", "--tangential",
+        "--mu-ratio",
+        "2",
+        "--nu1",
+        "0.3",
+        "--nu0",
+        "0.28",
+        "--a-over-h",
+        "2",
+        "--tangential",
     ];
     let nys = coefficients_json(&args);
     let mut a = args.to_vec();
@@ -494,7 +548,10 @@ fn method_surface() {
     let surf = coefficients_json(&a);
     assert_eq!(surf["normal"]["method"].as_str(), Some("surface"));
     for k in ["c1", "c2", "c3"] {
-        let (g, w) = (surf["normal"][k].as_f64().unwrap(), nys["normal"][k].as_f64().unwrap());
+        let (g, w) = (
+            surf["normal"][k].as_f64().unwrap(),
+            nys["normal"][k].as_f64().unwrap(),
+        );
         assert!((g - w).abs() < 2e-4 * w, "{k}: {g} vs {w}");
     }
     let (g, w) = (

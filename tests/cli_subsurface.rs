@@ -39,26 +39,60 @@ fn keys(v: &Value) -> Vec<String> {
 
 #[test]
 fn the_member_has_the_issue_keys_and_the_library_values() {
-    let s = subsurface(&["--mu-ratio", "2", "--nu1", "0.3", "--nu0", "0.28", "--a-over-h", "2"]);
-    let layer = ["max_tension", "max_tension_at", "max_von_mises", "max_von_mises_at"];
+    let s = subsurface(&[
+        "--mu-ratio",
+        "2",
+        "--nu1",
+        "0.3",
+        "--nu0",
+        "0.28",
+        "--a-over-h",
+        "2",
+    ]);
+    let layer = [
+        "max_tension",
+        "max_tension_at",
+        "max_von_mises",
+        "max_von_mises_at",
+    ];
     assert_eq!(keys(&s["coating"]), layer);
     assert_eq!(keys(&s["substrate"]), layer);
-    assert_eq!(keys(&s["interface"]), ["center_normal", "max_shear", "max_shear_at"]);
+    assert_eq!(
+        keys(&s["interface"]),
+        ["center_normal", "max_shear", "max_shear_at"]
+    );
     for k in ["coating", "substrate", "interface", "error_estimate"] {
         assert!(s.get(k).is_some(), "{k}");
     }
-    assert_eq!(s["coating"]["max_von_mises_at"].as_array().unwrap().len(), 3);
+    assert_eq!(
+        s["coating"]["max_von_mises_at"].as_array().unwrap().len(),
+        3
+    );
     assert_eq!(s["interface"]["max_shear_at"].as_array().unwrap().len(), 2);
     // the library at the query's default tolerance (1e-8): the same code path, so equal
     // to the last digit
     let m = CoatedHalfSpace::new(2.0, 0.3, 0.28).unwrap();
-    let t = solve_normal(m, 2.0, &Default::default()).unwrap().traction();
+    let t = solve_normal(m, 2.0, &Default::default())
+        .unwrap()
+        .traction();
     let ind = indicators(&m, 2.0, &t, &IndicatorOptions::default()).unwrap();
     let f = |v: &Value| v.as_f64().unwrap();
-    assert_eq!(f(&s["coating"]["max_von_mises"]), ind.coating_von_mises.value);
-    assert_eq!(f(&s["coating"]["max_von_mises_at"][2]), ind.coating_von_mises.depth);
-    assert_eq!(f(&s["substrate"]["max_tension"]), ind.substrate_max_principal.unwrap().value);
-    assert_eq!(f(&s["interface"]["center_normal"]), ind.interface_normal_at_centre.unwrap().0);
+    assert_eq!(
+        f(&s["coating"]["max_von_mises"]),
+        ind.coating_von_mises.value
+    );
+    assert_eq!(
+        f(&s["coating"]["max_von_mises_at"][2]),
+        ind.coating_von_mises.depth
+    );
+    assert_eq!(
+        f(&s["substrate"]["max_tension"]),
+        ind.substrate_max_principal.unwrap().value
+    );
+    assert_eq!(
+        f(&s["interface"]["center_normal"]),
+        ind.interface_normal_at_centre.unwrap().0
+    );
     assert_eq!(f(&s["error_estimate"]), ind.error_estimate());
     // z into the body: the coating's maximum within [0, H/a], the substrate's below
     let z = f(&s["coating"]["max_von_mises_at"][2]);
@@ -81,7 +115,16 @@ fn homogeneous_body_is_huber() {
     // a/H = 0: Hertz's pressure; max von Mises 0.620041 p0 = 0.930062 p_m on the axis at
     // z = 0.4809a (Huber's closed form, tests/scenes_subsurface.rs), to the 6 digits printed
     // by the golden section there
-    let s = subsurface(&["--mu-ratio", "1", "--nu1", "0.3", "--nu0", "0.3", "--a-over-h", "0"]);
+    let s = subsurface(&[
+        "--mu-ratio",
+        "1",
+        "--nu1",
+        "0.3",
+        "--nu0",
+        "0.3",
+        "--a-over-h",
+        "0",
+    ]);
     let v = s["coating"]["max_von_mises"].as_f64().unwrap();
     assert!((v / 1.5 - 0.620041).abs() < 1e-6, "{v}");
     let z = s["coating"]["max_von_mises_at"][2].as_f64().unwrap();
@@ -93,7 +136,16 @@ fn homogeneous_body_is_huber() {
 
 #[test]
 fn sliding_and_micro_slip_are_superposed() {
-    let base = ["--mu-ratio", "2", "--nu1", "0.3", "--nu0", "0.28", "--a-over-h", "1"];
+    let base = [
+        "--mu-ratio",
+        "2",
+        "--nu1",
+        "0.3",
+        "--nu0",
+        "0.28",
+        "--a-over-h",
+        "1",
+    ];
     let normal = subsurface(&base);
     let mut a = base.to_vec();
     a.extend(["--sliding-friction", "0.5"]);
@@ -114,9 +166,22 @@ fn sliding_and_micro_slip_are_superposed() {
 #[test]
 fn the_no_slip_shear_is_refused_with_the_reason() {
     let (code, _, err) = run(&[
-        "coefficients", "--mu-ratio", "2", "--nu1", "0.3", "--nu0", "0.28", "--a-over-h", "1",
-        "--tangential", "--subsurface", "--json",
+        "coefficients",
+        "--mu-ratio",
+        "2",
+        "--nu1",
+        "0.3",
+        "--nu0",
+        "0.28",
+        "--a-over-h",
+        "1",
+        "--tangential",
+        "--subsurface",
+        "--json",
     ]);
     assert_eq!(code, 2);
-    assert!(err.contains("--tangential") && err.contains("--stick-ratio") && err.contains("singular"), "{err}");
+    assert!(
+        err.contains("--tangential") && err.contains("--stick-ratio") && err.contains("singular"),
+        "{err}"
+    );
 }

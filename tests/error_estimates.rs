@@ -5,11 +5,11 @@
 //! bound only (rounding noise cannot be predicted to a factor 10), and a true error below
 //! the reference's own resolution cannot be measured.
 
-use coated_contact::Accuracy;
 use coated_contact::normal::{rounding_floor, solve_normal, solve_normal_galerkin, NormalSolution};
 use coated_contact::slip::{solve_slip_galerkin_with, Approximation, SlipProblem, SlipSolution};
 use coated_contact::tangential::{solve_tangential, solve_tangential_galerkin, TangentialSolution};
 use coated_contact::transform::BetaRule;
+use coated_contact::Accuracy;
 use coated_contact::{CoatedHalfSpace, Result};
 
 const TARGETS: [f64; 3] = [1e-4, 1e-6, 1e-8];

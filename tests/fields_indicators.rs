@@ -1,7 +1,6 @@
 //! the indicators: Hertz's classical maxima, and for coated bodies the error estimates against
 //! far-refined solves (solver tolerance 1e-12, finer rules, a finer search grid).
 
-use coated_contact::Accuracy;
 use coated_contact::fields::{
     first_yield, indicators, CopsonRule, Extremum, FieldRule, IndicatorOptions, Layer,
     SurfaceTraction,
@@ -10,6 +9,7 @@ use coated_contact::limits::hertz::huber_field;
 use coated_contact::normal::solve_normal;
 use coated_contact::poisson::PoissonRule;
 use coated_contact::transform::BetaRule;
+use coated_contact::Accuracy;
 use coated_contact::CoatedHalfSpace;
 
 /// the maximum of |sigma_z - sigma_r| on the axis of Huber's field (the von Mises stress
@@ -207,12 +207,9 @@ fn bad_input_is_refused() {
     }
     assert!(indicators(&m, -1.0, &t, &IndicatorOptions::default()).is_err());
     // the no-slip shear is singular at the edge: refused with an explanation
-    let s = coated_contact::tangential::solve_tangential(
-        m,
-        1.0,
-        &coated_contact::Accuracy::default(),
-    )
-    .unwrap();
+    let s =
+        coated_contact::tangential::solve_tangential(m, 1.0, &coated_contact::Accuracy::default())
+            .unwrap();
     let e = indicators(&m, 1.0, &s.traction(), &IndicatorOptions::default()).unwrap_err();
     println!("no-slip traction refused: {e}");
 }

@@ -5,10 +5,10 @@
 
 mod common;
 
-use coated_contact::Accuracy;
 use coated_contact::fields::{FieldRule, Region, Stress, StressField, SurfaceTraction};
 use coated_contact::normal::solve_normal;
 use coated_contact::tangential::solve_tangential;
+use coated_contact::Accuracy;
 use coated_contact::CoatedHalfSpace;
 
 use common::stress_cases;

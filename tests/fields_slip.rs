@@ -2,9 +2,9 @@
 //! pair, the slip solver's own centre shear and soft surface profile for coated pairs, its
 //! load, and the indicators of a partially slipping load case.
 
-use coated_contact::Accuracy;
 use coated_contact::fields::{indicators, FieldRule, IndicatorOptions, StressField};
 use coated_contact::slip::{Approximation, SlipProblem};
+use coated_contact::Accuracy;
 use coated_contact::CoatedHalfSpace;
 
 #[test]

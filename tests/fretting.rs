@@ -15,9 +15,18 @@ const APPROXIMATIONS: [Approximation; 2] = [Approximation::Stiff, Approximation:
 /// the paper's three coatings at a/H = 5 (Tables 4, 5, 6).
 fn coatings() -> [(&'static str, CoatedHalfSpace); 3] {
     [
-        ("rigid base (Table 4)", CoatedHalfSpace::rigid_substrate(0.3).unwrap()),
-        ("soft layer (Table 5)", CoatedHalfSpace::new(0.33, 0.33, 0.28).unwrap()),
-        ("hard layer (Table 6)", CoatedHalfSpace::new(2.0, 0.3, 0.28).unwrap()),
+        (
+            "rigid base (Table 4)",
+            CoatedHalfSpace::rigid_substrate(0.3).unwrap(),
+        ),
+        (
+            "soft layer (Table 5)",
+            CoatedHalfSpace::new(0.33, 0.33, 0.28).unwrap(),
+        ),
+        (
+            "hard layer (Table 6)",
+            CoatedHalfSpace::new(2.0, 0.3, 0.28).unwrap(),
+        ),
     ]
 }
 
@@ -90,11 +99,17 @@ fn homogeneous_pairs_follow_mindlin_deresiewicz() {
                 assert!(r < 1e-10, "nu {nu} {ap:?}: {name} stiffness rel {r:.2e}");
             }
             let g = (c.gross_sliding_energy() / md::energy_per_cycle(nu, 1.0) - 1.0).abs();
-            assert!(g < 1e-10, "nu {nu} {ap:?}: gross-sliding energy rel {g:.2e}");
+            assert!(
+                g < 1e-10,
+                "nu {nu} {ap:?}: gross-sliding energy rel {g:.2e}"
+            );
             overall = (overall.0.max(loop_diff.1), overall.1.max(energy_diff.1));
         }
     }
-    println!("worst: loop {:.2e}, energy {:.2e} (relative)", overall.0, overall.1);
+    println!(
+        "worst: loop {:.2e}, energy {:.2e} (relative)",
+        overall.0, overall.1
+    );
 }
 
 /// small amplitudes: $W \approx \frac{2-\nu}{18}q^{*3}(1 + \frac23q^* + \dots)$ for homogeneous
@@ -103,14 +118,24 @@ fn homogeneous_pairs_follow_mindlin_deresiewicz() {
 #[test]
 fn small_amplitudes_dissipate_like_the_cube() {
     let nu = 0.3;
-    let c = curve(CoatedHalfSpace::homogeneous(nu).unwrap(), 0.0, Approximation::Soft);
+    let c = curve(
+        CoatedHalfSpace::homogeneous(nu).unwrap(),
+        0.0,
+        Approximation::Soft,
+    );
     for q in [1e-4, 1e-3, 1e-2] {
         let w = c.cycle(q).unwrap().outputs().unwrap().energy_per_cycle;
         let lead = (2.0 - nu) / 18.0 * q.powi(3) * (1.0 + 2.0 * q / 3.0);
         let r = (w / lead - 1.0).abs();
-        println!("homogeneous q* {q:.0e}: W/q*^3 = {:.10}, two-term series rel {r:.2e}", w / q.powi(3));
+        println!(
+            "homogeneous q* {q:.0e}: W/q*^3 = {:.10}, two-term series rel {r:.2e}",
+            w / q.powi(3)
+        );
         // the next term of the series is O(q*^2)
-        assert!(r < 2.0 * q * q, "q* {q}: W {w:.6e} vs two terms {lead:.6e}, rel {r:.2e}");
+        assert!(
+            r < 2.0 * q * q,
+            "q* {q}: W {w:.6e} vs two terms {lead:.6e}, rel {r:.2e}"
+        );
     }
     for (name, m) in coatings() {
         for ap in APPROXIMATIONS {
@@ -119,7 +144,10 @@ fn small_amplitudes_dissipate_like_the_cube() {
             let (q0, q1) = (1e-3, 2e-3);
             let exponent = (w(q1) / w(q0)).ln() / (q1 / q0).ln();
             println!("{name} {ap:?}: d ln W/d ln q* at 1e-3..2e-3 = {exponent:.6}");
-            assert!((exponent - 3.0).abs() < 5.0 * q1, "{name} {ap:?}: exponent {exponent}");
+            assert!(
+                (exponent - 3.0).abs() < 5.0 * q1,
+                "{name} {ap:?}: exponent {exponent}"
+            );
         }
     }
 }
@@ -151,7 +179,10 @@ fn loops_close_repeat_and_remember() {
                 repeat = repeat.max((a.1 - b.1).abs() / top);
             }
             let end = cyc.last().unwrap().1;
-            assert!((end - top).abs() < 1e-14 * top, "{ap:?}: cycle ends at {end} not {top}");
+            assert!(
+                (end - top).abs() < 1e-14 * top,
+                "{ap:?}: cycle ends at {end} not {top}"
+            );
         }
         let cy = c.cycle(q).unwrap();
         let closes = [
@@ -168,7 +199,10 @@ fn loops_close_repeat_and_remember() {
             .map(|p| (p.1 - cy.unloading(p.0)).abs() / top)
             .fold(0.0f64, f64::max);
         println!("{ap:?}: cycles repeat to {repeat:.1e}, tips meet to {closes:.1e}, history = cycle to {along:.1e} (of s*)");
-        assert!(repeat < 1e-14 && closes < 1e-14 && along < 1e-14, "{ap:?}: repeat {repeat:.2e} closes {closes:.2e} along {along:.2e}");
+        assert!(
+            repeat < 1e-14 && closes < 1e-14 && along < 1e-14,
+            "{ap:?}: repeat {repeat:.2e} closes {closes:.2e} along {along:.2e}"
+        );
 
         // memory: a minor loop inside the unloading branch from 0.6
         let mut direct = c.history();
@@ -179,8 +213,15 @@ fn loops_close_repeat_and_remember() {
             minor.go_to(x).unwrap();
         }
         let d = (minor.displacement() - want).abs() / top;
-        assert!(d < 1e-14, "{ap:?}: minor loop changed the branch by {d:.2e} of s*");
-        assert_eq!(minor.reversals().len(), 1, "{ap:?}: the minor loop's reversals are forgotten");
+        assert!(
+            d < 1e-14,
+            "{ap:?}: minor loop changed the branch by {d:.2e} of s*"
+        );
+        assert_eq!(
+            minor.reversals().len(),
+            1,
+            "{ap:?}: the minor loop's reversals are forgotten"
+        );
         // past the first peak the virgin curve again
         minor.go_to(0.8).unwrap();
         let v = c.relative_displacement(0.8).unwrap();
@@ -267,7 +308,10 @@ fn energy_grows_and_tends_to_gross_sliding() {
             for k in 0..120 {
                 let q = 1e-3 * (999.0f64).powf(k as f64 / 119.0);
                 let v = w(q);
-                assert!(v > 0.0 && v > last, "{name} {ap:?}: W({q}) = {v:.6e} after {last:.6e}");
+                assert!(
+                    v > 0.0 && v > last,
+                    "{name} {ap:?}: W({q}) = {v:.6e} after {last:.6e}"
+                );
                 last = v;
             }
             let gross = c.gross_sliding_energy();
@@ -282,10 +326,16 @@ fn energy_grows_and_tends_to_gross_sliding() {
             println!(
                 "{name} {ap:?}: gross-sliding W {gross:.10}, gap/x^(2/3) {scaled:.6?}, ratios of changes {ratios:.3?}"
             );
-            assert!(scaled.iter().all(|&g| g > 0.0), "{name} {ap:?}: W above its limit: {scaled:?}");
+            assert!(
+                scaled.iter().all(|&g| g > 0.0),
+                "{name} {ap:?}: W above its limit: {scaled:?}"
+            );
             for r in ratios {
                 // O(x^{1/3}) corrections: 0.1 at x = 1e-3
-                assert!((r / 10f64.powf(1.0 / 3.0) - 1.0).abs() < 0.12, "{name} {ap:?}: ratio {r}");
+                assert!(
+                    (r / 10f64.powf(1.0 / 3.0) - 1.0).abs() < 0.12,
+                    "{name} {ap:?}: ratio {r}"
+                );
             }
         }
     }
@@ -314,8 +364,9 @@ fn error_estimates_bound_far_refined_values() {
         for ap in APPROXIMATIONS {
             let r = LoadingCurve::new(&fine, m, lam, ap).unwrap();
             for target in [1e-6, 1e-8] {
-                let c = LoadingCurve::new(&Solver::new(Accuracy::with_tolerance(target)), m, lam, ap)
-                    .unwrap();
+                let c =
+                    LoadingCurve::new(&Solver::new(Accuracy::with_tolerance(target)), m, lam, ap)
+                        .unwrap();
                 // the curve's own estimate covers its values at fixed stick ratios
                 for g in [0.02, 0.3, 0.6, 0.9, 0.99] {
                     let (a, b) = (c.load_ratio(g).unwrap(), r.load_ratio(g).unwrap());
@@ -371,10 +422,17 @@ fn error_estimates_bound_far_refined_values() {
 /// refusals name the field and the range; nothing returns NaN.
 #[test]
 fn bad_amplitudes_and_loads_are_refused() {
-    let c = curve(CoatedHalfSpace::homogeneous(0.3).unwrap(), 0.0, Approximation::Soft);
+    let c = curve(
+        CoatedHalfSpace::homogeneous(0.3).unwrap(),
+        0.0,
+        Approximation::Soft,
+    );
     for q in [0.0, 1.0, -0.5, 1.5, f64::NAN, f64::INFINITY] {
         let e = c.cycle(q).unwrap_err().to_string();
-        assert!(e.contains("cycle_amplitude") && e.contains("between 0 and 1"), "{e}");
+        assert!(
+            e.contains("cycle_amplitude") && e.contains("between 0 and 1"),
+            "{e}"
+        );
     }
     let mut h = c.history();
     for q in [1.0, -1.0, f64::NAN] {

@@ -28,7 +28,17 @@ fn traced(m: &CoatedHalfSpace, lam: f64, cells: usize, tolerance: f64) -> Surfac
         tolerance,
         max_iterations: 20000,
     };
-    surface_cycle(&problem, cells, l, 1.0, AMPLITUDE, STEPS, &controls, &mut planner).unwrap()
+    surface_cycle(
+        &problem,
+        cells,
+        l,
+        1.0,
+        AMPLITUDE,
+        STEPS,
+        &controls,
+        &mut planner,
+    )
+    .unwrap()
 }
 
 /// the largest difference, over the loop's amplitude, between the traced unloading branch and
@@ -82,7 +92,10 @@ fn scalar_problem_obeys_the_superposition_exactly() {
     let c = traced(&m, 0.0, 45, 1e-10);
     let (d, closure) = deviation(&c);
     let w = c.energy().unwrap();
-    let want = simpson(|q| md::unloading(0.0, AMPLITUDE, q), |q| md::reloading(0.0, AMPLITUDE, q));
+    let want = simpson(
+        |q| md::unloading(0.0, AMPLITUDE, q),
+        |q| md::reloading(0.0, AMPLITUDE, q),
+    );
     let r = (w / want - 1.0).abs();
     println!(
         "nu 0, 45 cells: superposition {d:.2e}, closure {closure:.2e} (of s*), stick slip {:.1e}, \
@@ -93,8 +106,15 @@ fn scalar_problem_obeys_the_superposition_exactly() {
         (1.0f64 - AMPLITUDE).cbrt(),
         c.iterations
     );
-    assert!(d < 1e-10 && closure < 1e-10, "superposition {d:.3e}, closure {closure:.3e}");
-    assert!(c.worst_stick_slip < 1e-8, "stick cells slip by {:.2e}", c.worst_stick_slip);
+    assert!(
+        d < 1e-10 && closure < 1e-10,
+        "superposition {d:.3e}, closure {closure:.3e}"
+    );
+    assert!(
+        c.worst_stick_slip < 1e-8,
+        "stick cells slip by {:.2e}",
+        c.worst_stick_slip
+    );
     assert!(r < 2e-3, "W {w} vs {want}: rel {r:.3e}");
 }
 
@@ -108,8 +128,16 @@ fn scalar_problem_obeys_the_superposition_exactly() {
 fn vector_problem_departs_from_the_superposition_by_little() {
     let solver = Solver::new(Accuracy::default());
     for (label, m, lam) in [
-        ("homogeneous nu 0.3", CoatedHalfSpace::homogeneous(0.3).unwrap(), 0.0),
-        ("hard coating a/H 1", CoatedHalfSpace::new(2.0, 0.3, 0.28).unwrap(), 1.0),
+        (
+            "homogeneous nu 0.3",
+            CoatedHalfSpace::homogeneous(0.3).unwrap(),
+            0.0,
+        ),
+        (
+            "hard coating a/H 1",
+            CoatedHalfSpace::new(2.0, 0.3, 0.28).unwrap(),
+            1.0,
+        ),
     ] {
         let c = traced(&m, lam, 45, 1e-10);
         let (d, closure) = deviation(&c);
@@ -118,14 +146,23 @@ fn vector_problem_departs_from_the_superposition_by_little() {
             "{label}, 45 cells: superposition {d:.2e}, closure {closure:.2e} (of s*), stick slip {:.1e}, c*/a {:.4}, W {w:.8}, {} iterations",
             c.worst_stick_slip, c.stick_ratio, c.iterations
         );
-        assert!(d < 2e-4 && closure < 2e-4, "{label}: superposition {d:.3e}, closure {closure:.3e}");
-        assert!(d > 1e-7, "{label}: the vector problem should depart from the scalar superposition");
+        assert!(
+            d < 2e-4 && closure < 2e-4,
+            "{label}: superposition {d:.3e}, closure {closure:.3e}"
+        );
+        assert!(
+            d > 1e-7,
+            "{label}: the vector problem should depart from the scalar superposition"
+        );
         for ap in [Approximation::Stiff, Approximation::Soft] {
             let curve = LoadingCurve::new(&solver, m, lam, ap).unwrap();
             let cy = curve.cycle(AMPLITUDE).unwrap();
             let want = simpson(|q| cy.unloading(q), |q| cy.reloading(q));
             let r = (w / want - 1.0).abs();
-            println!("  {ap:?}: W {want:.8} (exact {:.8}), surface rel {r:.2e}", cy.energy_per_cycle());
+            println!(
+                "  {ap:?}: W {want:.8} (exact {:.8}), surface rel {r:.2e}",
+                cy.energy_per_cycle()
+            );
             assert!(r < 1e-2, "{label} {ap:?}: W {w} vs {want}: rel {r:.3e}");
         }
     }

@@ -2,11 +2,11 @@
 //! coatings (nu1 = 0.499), extreme modulus ratios (Gamma from 1e-6 to 1e4), stick ratios from
 //! 0.02 to 0.98; and where a resolution limit is hit the solver says so.
 
-use coated_contact::Accuracy;
 use coated_contact::limits::thin_layer::winkler_coefficients;
 use coated_contact::normal::solve_normal;
 use coated_contact::slip::{Approximation, SlipProblem};
 use coated_contact::tangential::solve_tangential;
+use coated_contact::Accuracy;
 use coated_contact::CoatedHalfSpace;
 
 #[test]

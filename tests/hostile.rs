@@ -82,16 +82,29 @@ fn check(name: &str, args: Vec<String>, expect: Expect) {
         Expect::Refused(needle) => {
             assert_eq!(code, 2, "{name}: exit {code}, stdout {out}");
             assert!(err.contains(needle), "{name}: '{needle}' not in: {err}");
-            assert!(!err.to_ascii_lowercase().contains("nan "), "{name}: NaN in the message: {err}");
+            assert!(
+                !err.to_ascii_lowercase().contains("nan "),
+                "{name}: NaN in the message: {err}"
+            );
         }
     }
 }
 
 fn coefficients(extra: &[&str]) -> Vec<String> {
-    let mut a: Vec<String> = ["coefficients", "--mu-ratio", "2", "--nu1", "0.3", "--nu0", "0.28", "--a-over-h", "1"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let mut a: Vec<String> = [
+        "coefficients",
+        "--mu-ratio",
+        "2",
+        "--nu1",
+        "0.3",
+        "--nu0",
+        "0.28",
+        "--a-over-h",
+        "1",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     // later options override earlier ones: replace a given option's value
     let mut i = 0;
     while i < extra.len() {
@@ -117,14 +130,22 @@ fn hostile_query_values() {
         ("mu NaN", vec!["--mu-ratio", "NaN"], Refused("--mu-ratio")),
         ("mu inf", vec!["--mu-ratio", "inf"], Refused("--mu-ratio")),
         ("mu -inf", vec!["--mu-ratio", "-inf"], Refused("--mu-ratio")),
-        ("mu negative", vec!["--mu-ratio", "-1"], Refused("--mu-ratio")),
+        (
+            "mu negative",
+            vec!["--mu-ratio", "-1"],
+            Refused("--mu-ratio"),
+        ),
         ("mu -0", vec!["--mu-ratio", "-0"], Solved),
         ("mu tiny", vec!["--mu-ratio", "1e-300"], Solved),
         ("mu 1e-3", vec!["--mu-ratio", "1e-3"], Solved),
         ("mu 1e3", vec!["--mu-ratio", "1e3"], Solved),
         ("mu 1e6", vec!["--mu-ratio", "1e6"], Solved),
         ("mu 1e12", vec!["--mu-ratio", "1e12"], Refused("--mu-ratio")),
-        ("mu 1e308", vec!["--mu-ratio", "1e308"], Refused("--mu-ratio")),
+        (
+            "mu 1e308",
+            vec!["--mu-ratio", "1e308"],
+            Refused("--mu-ratio"),
+        ),
         ("mu text", vec!["--mu-ratio", "two"], Refused("--mu-ratio")),
         ("nu1 0.5", vec!["--nu1", "0.5"], Refused("--nu1")),
         ("nu1 -1", vec!["--nu1", "-1"], Refused("--nu1")),
@@ -137,39 +158,168 @@ fn hostile_query_values() {
         ("a/H 1e3", vec!["--a-over-h", "1e3", "--tangential"], Solved),
         ("a/H 1e4", vec!["--a-over-h", "1e4"], Solved),
         ("a/H 1e5", vec!["--a-over-h", "1e5"], Refused("a_over_h")),
-        ("a/H 1e300", vec!["--a-over-h", "1e300"], Refused("a_over_h")),
+        (
+            "a/H 1e300",
+            vec!["--a-over-h", "1e300"],
+            Refused("a_over_h"),
+        ),
         ("a/H inf", vec!["--a-over-h", "inf"], Refused("--a-over-h")),
-        ("tolerance tiny", vec!["--tolerance", "1e-30"], Refused("--tolerance")),
-        ("tolerance 0", vec!["--tolerance", "0"], Refused("--tolerance")),
-        ("tolerance NaN", vec!["--tolerance", "NaN"], Refused("--tolerance")),
-        ("tolerance at the floor", vec!["--tolerance", "1e-13", "--a-over-h", "20"], Refused("did not converge")),
-        ("stick 0", vec!["--stick-ratio", "0"], Refused("--stick-ratio")),
-        ("stick 1", vec!["--stick-ratio", "1"], Refused("--stick-ratio")),
-        ("stick tiny", vec!["--stick-ratio", "1e-300"], Refused("did not converge")),
-        ("stick 0.999", vec!["--stick-ratio", "0.999", "--approx", "stiff"], Solved),
-        ("approx unknown", vec!["--stick-ratio", "0.5", "--approx", "medium"], Refused("--approx")),
-        ("method unknown", vec!["--method", "fem"], Refused("--method")),
+        (
+            "tolerance tiny",
+            vec!["--tolerance", "1e-30"],
+            Refused("--tolerance"),
+        ),
+        (
+            "tolerance 0",
+            vec!["--tolerance", "0"],
+            Refused("--tolerance"),
+        ),
+        (
+            "tolerance NaN",
+            vec!["--tolerance", "NaN"],
+            Refused("--tolerance"),
+        ),
+        (
+            "tolerance at the floor",
+            vec!["--tolerance", "1e-13", "--a-over-h", "20"],
+            Refused("did not converge"),
+        ),
+        (
+            "stick 0",
+            vec!["--stick-ratio", "0"],
+            Refused("--stick-ratio"),
+        ),
+        (
+            "stick 1",
+            vec!["--stick-ratio", "1"],
+            Refused("--stick-ratio"),
+        ),
+        (
+            "stick tiny",
+            vec!["--stick-ratio", "1e-300"],
+            Refused("did not converge"),
+        ),
+        (
+            "stick 0.999",
+            vec!["--stick-ratio", "0.999", "--approx", "stiff"],
+            Solved,
+        ),
+        (
+            "approx unknown",
+            vec!["--stick-ratio", "0.5", "--approx", "medium"],
+            Refused("--approx"),
+        ),
+        (
+            "method unknown",
+            vec!["--method", "fem"],
+            Refused("--method"),
+        ),
         ("unknown flag", vec!["--colour", "red"], Refused("--colour")),
         ("missing value", vec!["--a-over-h"], Refused("--a-over-h")),
         ("subsurface", vec!["--subsurface"], Solved),
-        ("subsurface a/H 0", vec!["--a-over-h", "0", "--subsurface"], Solved),
-        ("subsurface a/H 1e3", vec!["--a-over-h", "1e3", "--subsurface"], Refused("--a-over-h")),
-        ("subsurface a/H 1e-300", vec!["--a-over-h", "1e-300", "--subsurface"], Refused("--a-over-h")),
-        ("subsurface a/H 0.01", vec!["--a-over-h", "0.01", "--subsurface"], Refused("--a-over-h")),
-        ("subsurface a/H 0.05", vec!["--a-over-h", "0.05", "--subsurface"], Solved),
-        ("subsurface sliding", vec!["--subsurface", "--sliding-friction", "0.5"], Solved),
-        ("subsurface sliding 0", vec!["--subsurface", "--sliding-friction", "0"], Solved),
-        ("subsurface micro-slip", vec!["--subsurface", "--stick-ratio", "0.5", "--sliding-friction", "0.3"], Solved),
+        (
+            "subsurface a/H 0",
+            vec!["--a-over-h", "0", "--subsurface"],
+            Solved,
+        ),
+        (
+            "subsurface a/H 1e3",
+            vec!["--a-over-h", "1e3", "--subsurface"],
+            Refused("--a-over-h"),
+        ),
+        (
+            "subsurface a/H 1e-300",
+            vec!["--a-over-h", "1e-300", "--subsurface"],
+            Refused("--a-over-h"),
+        ),
+        (
+            "subsurface a/H 0.01",
+            vec!["--a-over-h", "0.01", "--subsurface"],
+            Refused("--a-over-h"),
+        ),
+        (
+            "subsurface a/H 0.05",
+            vec!["--a-over-h", "0.05", "--subsurface"],
+            Solved,
+        ),
+        (
+            "subsurface sliding",
+            vec!["--subsurface", "--sliding-friction", "0.5"],
+            Solved,
+        ),
+        (
+            "subsurface sliding 0",
+            vec!["--subsurface", "--sliding-friction", "0"],
+            Solved,
+        ),
+        (
+            "subsurface micro-slip",
+            vec![
+                "--subsurface",
+                "--stick-ratio",
+                "0.5",
+                "--sliding-friction",
+                "0.3",
+            ],
+            Solved,
+        ),
         // a stiff micro-slip target below the noise of a coating 1e3 times stiffer than its
         // substrate (fast route at a/H = 30): once refined for 20 minutes and 4.8 GB
-        ("slip below its noise", vec!["--mu-ratio", "1e3", "--nu0", "0.3", "--nu1", "0.25", "--a-over-h", "30", "--stick-ratio", "0.5", "--approx", "stiff", "--tolerance", "1e-10"], Refused("stalls")),
-        ("subsurface exact", vec!["--subsurface", "--load-ratio", "0.5", "--approx", "exact"], Refused("--approx")),
-        ("subsurface load ratio", vec!["--subsurface", "--load-ratio", "0.5", "--approx", "stiff"], Solved),
-        ("subsurface sliding NaN", vec!["--subsurface", "--sliding-friction", "NaN"], Refused("--sliding-friction")),
-        ("subsurface sliding -1", vec!["--subsurface", "--sliding-friction", "-1"], Refused("--sliding-friction")),
-        ("subsurface sliding inf", vec!["--subsurface", "--sliding-friction", "inf"], Refused("--sliding-friction")),
-        ("sliding without subsurface", vec!["--sliding-friction", "0.3"], Refused("--sliding-friction")),
-        ("subsurface no slip", vec!["--subsurface", "--tangential"], Refused("--tangential")),
+        (
+            "slip below its noise",
+            vec![
+                "--mu-ratio",
+                "1e3",
+                "--nu0",
+                "0.3",
+                "--nu1",
+                "0.25",
+                "--a-over-h",
+                "30",
+                "--stick-ratio",
+                "0.5",
+                "--approx",
+                "stiff",
+                "--tolerance",
+                "1e-10",
+            ],
+            Refused("stalls"),
+        ),
+        (
+            "subsurface exact",
+            vec!["--subsurface", "--load-ratio", "0.5", "--approx", "exact"],
+            Refused("--approx"),
+        ),
+        (
+            "subsurface load ratio",
+            vec!["--subsurface", "--load-ratio", "0.5", "--approx", "stiff"],
+            Solved,
+        ),
+        (
+            "subsurface sliding NaN",
+            vec!["--subsurface", "--sliding-friction", "NaN"],
+            Refused("--sliding-friction"),
+        ),
+        (
+            "subsurface sliding -1",
+            vec!["--subsurface", "--sliding-friction", "-1"],
+            Refused("--sliding-friction"),
+        ),
+        (
+            "subsurface sliding inf",
+            vec!["--subsurface", "--sliding-friction", "inf"],
+            Refused("--sliding-friction"),
+        ),
+        (
+            "sliding without subsurface",
+            vec!["--sliding-friction", "0.3"],
+            Refused("--sliding-friction"),
+        ),
+        (
+            "subsurface no slip",
+            vec!["--subsurface", "--tangential"],
+            Refused("--tangential"),
+        ),
     ];
     for (name, extra, expect) in cases {
         check(name, coefficients(&extra), expect);
@@ -177,7 +327,17 @@ fn hostile_query_values() {
     // a rigid substrate needs no nu0; a missing nu0 otherwise is refused
     check(
         "no nu0",
-        ["coefficients", "--mu-ratio", "2", "--nu1", "0.3", "--a-over-h", "1"].map(String::from).to_vec(),
+        [
+            "coefficients",
+            "--mu-ratio",
+            "2",
+            "--nu1",
+            "0.3",
+            "--a-over-h",
+            "1",
+        ]
+        .map(String::from)
+        .to_vec(),
         Refused("--nu0"),
     );
 }
@@ -266,10 +426,22 @@ fn hostile_files() {
     use Expect::*;
     let missing = dir().join("does-not-exist.toml").display().to_string();
     check("missing scene", solve(missing, &[]), Refused("scene file"));
-    check("empty scene", solve(scene_file("empty", ""), &[]), Refused("scene"));
-    check("directory", solve(dir().display().to_string(), &[]), Refused("scene file"));
+    check(
+        "empty scene",
+        solve(scene_file("empty", ""), &[]),
+        Refused("scene"),
+    );
+    check(
+        "directory",
+        solve(dir().display().to_string(), &[]),
+        Refused("scene file"),
+    );
     let huge = "# padding\n".repeat(1_000_000) + SCENE;
-    check("huge scene (10 MB of comments)", solve(scene_file("huge", &huge), &[]), Solved);
+    check(
+        "huge scene (10 MB of comments)",
+        solve(scene_file("huge", &huge), &[]),
+        Solved,
+    );
     // an output folder below a regular file cannot be created
     let blocker = dir().join("blocker");
     std::fs::write(&blocker, "x").unwrap();
@@ -285,15 +457,26 @@ fn hostile_files() {
     for (name, data, needle) in [
         ("no data file", None, "cannot use file"),
         ("empty data", Some(""), "data"),
-        ("nan data", Some("depth,load\n1e-9,nan\n2e-9,1e-4\n3e-9,2e-4\n"), "line 2"),
+        (
+            "nan data",
+            Some("depth,load\n1e-9,nan\n2e-9,1e-4\n3e-9,2e-4\n"),
+            "line 2",
+        ),
     ] {
         let path = dir().join(format!("{}.csv", name.replace(' ', "_")));
         if let Some(d) = data {
             std::fs::write(&path, d).unwrap();
         }
-        let args = ["fit", &s, "--data", &path.display().to_string(), "--unknown", "body2.coating.youngs_modulus"]
-            .map(String::from)
-            .to_vec();
+        let args = [
+            "fit",
+            &s,
+            "--data",
+            &path.display().to_string(),
+            "--unknown",
+            "body2.coating.youngs_modulus",
+        ]
+        .map(String::from)
+        .to_vec();
         check(name, args, Refused(needle));
     }
     // no temporary or partial files are left next to the outputs

@@ -24,7 +24,10 @@ fn the_curve_is_load_control_point_by_point_and_lies_between_the_hertz_bounds() 
     let loads: Vec<f64> = (1..=20).map(|k| 0.25e-3 * k as f64).collect();
     let c = indentation_curve(&s, &loads, None).unwrap();
     assert_eq!(c.curve.len(), 20);
-    let (soft, stiff) = (c.hertz_substrate.as_ref().unwrap(), c.hertz_coating.as_ref().unwrap());
+    let (soft, stiff) = (
+        c.hertz_substrate.as_ref().unwrap(),
+        c.hertz_coating.as_ref().unwrap(),
+    );
     for (k, p) in c.curve.iter().enumerate() {
         assert!((p.load - loads[k]).abs() < 1e-12 * loads[k]);
         let one = solve_scene(
@@ -33,11 +36,20 @@ fn the_curve_is_load_control_point_by_point_and_lies_between_the_hertz_bounds() 
             "i",
         )
         .unwrap();
-        for (x, y) in [(p.approach, one.approach), (p.contact_radius, one.contact_radius)] {
+        for (x, y) in [
+            (p.approach, one.approach),
+            (p.contact_radius, one.contact_radius),
+        ] {
             assert!((x - y).abs() < 1e-10 * y, "load {}: {x} vs {y}", loads[k]);
         }
         // the stiffer coating indents less than the substrate alone, more than the coating
-        assert!(p.approach < soft[k] && p.approach > stiff[k], "{} {} {}", p.approach, soft[k], stiff[k]);
+        assert!(
+            p.approach < soft[k] && p.approach > stiff[k],
+            "{} {} {}",
+            p.approach,
+            soft[k],
+            stiff[k]
+        );
         if k > 0 {
             assert!(p.approach > c.curve[k - 1].approach);
         }
@@ -64,28 +76,36 @@ fn the_fit_recovers_a_synthetic_coating() {
     let truth = scene(INDENTER);
     let data = synthetic(&truth, &depths());
     for (path, start) in [
-        ("body2.coating.youngs_modulus", "youngs_modulus = 105e9\npoisson_ratio = 0.2"),
+        (
+            "body2.coating.youngs_modulus",
+            "youngs_modulus = 105e9\npoisson_ratio = 0.2",
+        ),
         ("body2.coating.thickness", "thickness = 0.7e-6"),
-        ("body2.youngs_modulus", "youngs_modulus = 100e9\npoisson_ratio = 0.28"),
+        (
+            "body2.youngs_modulus",
+            "youngs_modulus = 100e9\npoisson_ratio = 0.28",
+        ),
     ] {
-        let from = INDENTER
-            .replacen(
-                if path.contains("thickness") {
-                    "thickness = 0.5e-6"
-                } else if path.contains("coating") {
-                    "youngs_modulus = 150e9\npoisson_ratio = 0.2"
-                } else {
-                    "youngs_modulus = 130e9\npoisson_ratio = 0.28"
-                },
-                start,
-                1,
-            );
+        let from = INDENTER.replacen(
+            if path.contains("thickness") {
+                "thickness = 0.5e-6"
+            } else if path.contains("coating") {
+                "youngs_modulus = 150e9\npoisson_ratio = 0.2"
+            } else {
+                "youngs_modulus = 130e9\npoisson_ratio = 0.28"
+            },
+            start,
+            1,
+        );
         let s = scene(&from);
         let u = Unknown::parse(path, &s).unwrap();
         let r = fit(&s, &u, &data, None).unwrap();
         let want = u.value(&truth).unwrap();
         let rel = (r.value - want).abs() / want;
-        println!("{path}: {} vs {want} (rel {rel:.1e}), {} evaluations", r.value, r.evaluations);
+        println!(
+            "{path}: {} vs {want} (rel {rel:.1e}), {} evaluations",
+            r.value, r.evaluations
+        );
         assert!(rel < 1e-6, "{path}: {} vs {want}", r.value);
         assert!(r.points == 10 && r.residual_rms < 1e-9 * data[9].1);
     }
@@ -128,7 +148,10 @@ fn the_standard_error_is_the_scatter_of_noisy_fits() {
     let scatter = (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
     let reported = errors.iter().sum::<f64>() / n;
     println!("scatter {scatter:.4e}, mean reported std_error {reported:.4e}, mean {mean:.6e}");
-    assert!((reported / scatter - 1.0).abs() < 0.3, "{reported} vs {scatter}");
+    assert!(
+        (reported / scatter - 1.0).abs() < 0.3,
+        "{reported} vs {scatter}"
+    );
     assert!((mean - 150e9).abs() < 3.0 * scatter / n.sqrt(), "{mean}");
 }
 
@@ -146,11 +169,24 @@ fn bad_data_is_refused_with_its_line() {
     ];
     for (text, needle) in cases {
         let e = parse_curve(text).unwrap_err().to_string();
-        assert!(e.contains(needle) && e.contains("expected"), "{text:?}: {e}");
+        assert!(
+            e.contains(needle) && e.contains("expected"),
+            "{text:?}: {e}"
+        );
     }
-    assert_eq!(parse_curve("load,depth,t\n1,3,0\n2,4,0\n3,5,0\n").unwrap().len(), 3);
+    assert_eq!(
+        parse_curve("load,depth,t\n1,3,0\n2,4,0\n3,5,0\n")
+            .unwrap()
+            .len(),
+        3
+    );
     let s = scene(INDENTER);
-    for bad in ["body3.coating.thickness", "coating.thickness", "body1.coating.thickness", "body2.poisson_ratio"] {
+    for bad in [
+        "body3.coating.thickness",
+        "coating.thickness",
+        "body1.coating.thickness",
+        "body2.poisson_ratio",
+    ] {
         assert!(Unknown::parse(bad, &s).is_err(), "{bad}");
     }
 }

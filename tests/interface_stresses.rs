@@ -3,9 +3,9 @@
 
 mod common;
 
-use coated_contact::Accuracy;
 use coated_contact::limits::hertz::huber_stresses;
 use coated_contact::normal::solve_normal;
+use coated_contact::Accuracy;
 use coated_contact::CoatedHalfSpace;
 
 #[test]

@@ -1,11 +1,11 @@
 //! every Table 1-2 entry is converged to 1e-8 relative: against a far-refined solve, and in
 //! the beta rule (the estimates themselves are tested in `tests/error_estimates.rs`).
 
-use coated_contact::Accuracy;
 use coated_contact::normal::solve_normal;
 use coated_contact::reference::paper;
 use coated_contact::reproduction::table_materials;
 use coated_contact::transform::BetaRule;
+use coated_contact::Accuracy;
 use coated_contact::CoatedHalfSpace;
 
 /// each entry at the default target (1e-8) against a far-refined solve (tolerance 1e-12,

@@ -2,9 +2,9 @@
 //! pair), the Winkler thin layer on a rigid base, and the substrate's Hertz contact for a
 //! vanishing layer; and the pressure against the load it must carry.
 
-use coated_contact::Accuracy;
 use coated_contact::limits::{hertz, thin_layer};
 use coated_contact::normal::solve_normal;
+use coated_contact::Accuracy;
 use coated_contact::CoatedHalfSpace;
 
 fn rel(a: f64, b: f64) -> f64 {

@@ -65,7 +65,11 @@ fn identical_pairs_through_the_pair_path_reproduce_the_tables_bit_for_bit() {
         let pb = SlipProblem::new(&pair, 5.0, &acc).unwrap();
         for g in [0.2, 0.6] {
             for ap in [Approximation::Soft, Approximation::Stiff] {
-                assert_eq!(pa.solve(g, ap).unwrap(), pb.solve(g, ap).unwrap(), "{m:?} {g}");
+                assert_eq!(
+                    pa.solve(g, ap).unwrap(),
+                    pb.solve(g, ap).unwrap(),
+                    "{m:?} {g}"
+                );
             }
         }
     }
@@ -90,24 +94,35 @@ fn dissimilar_homogeneous_pairs_are_hertz_with_e_star_and_r() {
         let radius = 1.0 / (1.0 / 0.004 + curvature2);
         let a = (3.0 * 30.0 * radius / (4.0 * e_star)).cbrt();
         let mu = |e: f64, nu: f64| e / (2.0 * (1.0 + nu));
-        let compliance = (2.0 - 0.3) / (8.0 * mu(210e9, 0.3) * a) + (2.0 - 0.33) / (8.0 * mu(70e9, 0.33) * a);
+        let compliance =
+            (2.0 - 0.3) / (8.0 * mu(210e9, 0.3) * a) + (2.0 - 0.33) / (8.0 * mu(70e9, 0.33) * a);
         let c = a * (1.0f64 - 3.0 / (0.2 * 30.0)).cbrt();
         let checks = [
             ("contact radius", r.contact_radius, a),
             ("approach", r.approach, a * a / radius),
             ("peak pressure", r.peak_pressure, 1.5 * 30.0 / (PI * a * a)),
-            ("tangential compliance", r.tangential_compliance.unwrap(), compliance),
+            (
+                "tangential compliance",
+                r.tangential_compliance.unwrap(),
+                compliance,
+            ),
             ("stick radius", r.stick_radius.unwrap(), c),
         ];
         for (what, got, want) in checks {
             let rel = (got - want).abs() / want;
             assert!(rel < 1e-12, "{r2}: {what} {got} vs {want} (rel {rel:.1e})");
         }
-        assert!(r.plan.iter().all(|s| s.method.contains("closed form")), "{:?}", r.plan);
+        assert!(
+            r.plan.iter().all(|s| s.method.contains("closed form")),
+            "{:?}",
+            r.plan
+        );
     }
     // the solvers' null-kernel path gives Hertz's coefficients
     let (pair, _) = PairCompliance::of(
-        &parse_scene(&homogeneous_pair_scene("flat = true")).unwrap().pair,
+        &parse_scene(&homogeneous_pair_scene("flat = true"))
+            .unwrap()
+            .pair,
     )
     .unwrap();
     let s = solve_normal(&pair, 2.0, &Accuracy::default()).unwrap();
@@ -122,7 +137,9 @@ poisson_ratio = 0.2\n[body2]\nradius = 0.01\nyoungs_modulus = 70e9\npoisson_rati
 [load]\nnormal = 20.0\ntangential = 2.0\nfriction = 0.15\n";
 
 fn swap_bodies(text: &str) -> String {
-    text.replace("[body1", "[bodyX").replace("[body2", "[body1").replace("[bodyX", "[body2")
+    text.replace("[body1", "[bodyX")
+        .replace("[body2", "[body1")
+        .replace("[bodyX", "[body2")
 }
 
 /// the pair's kernel is a sum over the bodies, so the order only changes the order of the
@@ -135,15 +152,25 @@ fn swapping_the_bodies_changes_nothing() {
         (a.contact_radius, b.contact_radius),
         (a.approach, b.approach),
         (a.peak_pressure, b.peak_pressure),
-        (a.tangential_compliance.unwrap(), b.tangential_compliance.unwrap()),
+        (
+            a.tangential_compliance.unwrap(),
+            b.tangential_compliance.unwrap(),
+        ),
         (a.stick_radius.unwrap(), b.stick_radius.unwrap()),
-        (a.tangential_displacement.unwrap(), b.tangential_displacement.unwrap()),
+        (
+            a.tangential_displacement.unwrap(),
+            b.tangential_displacement.unwrap(),
+        ),
         (a.dundurs_beta.unwrap(), b.dundurs_beta.unwrap()),
     ];
     for (x, y) in pairs {
         assert!((x - y).abs() <= 1e-13 * x.abs(), "{x} vs {y}");
     }
-    assert!(a.warnings.iter().any(|w| w.contains("Goodman")), "{:?}", a.warnings);
+    assert!(
+        a.warnings.iter().any(|w| w.contains("Goodman")),
+        "{:?}",
+        a.warnings
+    );
     assert!(a.dundurs_beta.unwrap() > 0.0);
 }
 
@@ -190,11 +217,17 @@ fn degenerate_coatings_reduce_to_their_limits() {
             rel(r.approach, coating_only.approach),
             rel(r.contact_radius, coating_only.contact_radius),
         );
-        println!("a/H = {:.2e}: approach off the coating's Hertz by {:.2e}, contact radius by {:.2e}", e.0, e.1, e.2);
+        println!(
+            "a/H = {:.2e}: approach off the coating's Hertz by {:.2e}, contact radius by {:.2e}",
+            e.0, e.1, e.2
+        );
         errors.push(e);
     }
     let ratio = errors[0].1 / errors[1].1;
-    assert!((7.0..14.0).contains(&ratio), "first order in a/H: {errors:?}");
+    assert!(
+        (7.0..14.0).contains(&ratio),
+        "first order in a/H: {errors:?}"
+    );
     for e in &errors {
         assert!(e.1 < e.0 && e.2 < e.0 * e.0, "{errors:?}");
     }
@@ -222,7 +255,10 @@ fn a_rigid_sphere_on_a_coated_flat_on_a_rigid_base_maps_onto_table_1() {
     assert_eq!(scales.normal_compliance, (1.0 - 0.3) / mu1);
     assert_eq!(scales.radius, radius);
     for beta in [0.0, 0.3, 1.7, 9.0] {
-        assert_eq!(pair.normal(beta), coated_contact::kernels::LayeredBody::new(&m).normal(beta));
+        assert_eq!(
+            pair.normal(beta),
+            coated_contact::kernels::LayeredBody::new(&m).normal(beta)
+        );
     }
     let r = solve_scene(&scene, &tmp(), "m").unwrap();
     let lam = r.a_over_h.unwrap();
@@ -232,7 +268,12 @@ fn a_rigid_sphere_on_a_coated_flat_on_a_rigid_base_maps_onto_table_1() {
     }
     // and the paper's printed Table 1 row a/H = 1 (reference/paper.json) to one unit of its
     // last digit
-    for ((got, printed), unit) in r.coefficients.iter().zip([0.648, 0.936, 1.55]).zip([1e-3, 1e-3, 1e-2]) {
+    for ((got, printed), unit) in r
+        .coefficients
+        .iter()
+        .zip([0.648, 0.936, 1.55])
+        .zip([1e-3, 1e-3, 1e-2])
+    {
         assert!((got - printed).abs() <= unit, "{got} vs {printed}");
     }
 }

@@ -3,11 +3,11 @@
 //! outside (a stale explanation would hide a change); the committed CSV is a regression
 //! reference.
 
-use coated_contact::Accuracy;
 use coated_contact::normal::solve_normal;
 use coated_contact::reference::paper;
 use coated_contact::report::Verdict;
 use coated_contact::reproduction::{normal_table, slip_table, table_materials, tangential_table};
+use coated_contact::Accuracy;
 
 /// every entry matches or is a recorded discrepancy, and every recorded discrepancy of the
 /// table is still one (a stale explanation would hide a change).
@@ -42,9 +42,7 @@ fn tables_1_and_2_have_no_unexplained_mismatch() {
     for name in ["table1", "table2"] {
         check_entries(
             name,
-            &normal_table(name, &Accuracy::default())
-                .unwrap()
-                .entries,
+            &normal_table(name, &Accuracy::default()).unwrap().entries,
         );
     }
 }
@@ -53,9 +51,7 @@ fn tables_1_and_2_have_no_unexplained_mismatch() {
 fn table3_has_no_unexplained_mismatch() {
     check_entries(
         "table3",
-        &tangential_table(&Accuracy::default())
-            .unwrap()
-            .entries,
+        &tangential_table(&Accuracy::default()).unwrap().entries,
     );
 }
 

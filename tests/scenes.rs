@@ -384,12 +384,20 @@ surface_stresses = true
 fn geometry_outside_the_theory_is_refused_unless_the_scene_opts_in() {
     let thick = LAYERED.replace("thickness = 20e-6", "thickness = 0.02");
     let e = parse_scene(&thick).unwrap_err().to_string();
-    assert!(e.contains("coating.thickness") && e.contains("radius"), "{e}");
+    assert!(
+        e.contains("coating.thickness") && e.contains("radius"),
+        "{e}"
+    );
     let big = LAYERED
         .replace("normal = 50.0", "normal = 5e6")
         .replace("thickness = 20e-6", "thickness = 1e-3");
-    let e = solve_scene(&scene(&big), &tmp(), "g").unwrap_err().to_string();
-    assert!(e.contains("load.normal") && e.contains("a/R") && e.contains("allow_large_contact"), "{e}");
+    let e = solve_scene(&scene(&big), &tmp(), "g")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("load.normal") && e.contains("a/R") && e.contains("allow_large_contact"),
+        "{e}"
+    );
     let opted = big + "[solver]\nallow_large_contact = true\n";
     let r = solve_scene(&scene(&opted), &tmp(), "g").unwrap();
     assert!(r.contact_radius / 0.005 > 0.3 && r.warnings.iter().any(|w| w.contains("a/R")));
@@ -400,8 +408,16 @@ fn geometry_outside_the_theory_is_refused_unless_the_scene_opts_in() {
 /// and the stick radius agrees with the default tolerance's to 1e-8.
 #[test]
 fn the_default_example_solves_at_a_tight_tolerance() {
-    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/hard_coating_steel.toml")).unwrap();
-    let tight = solve_scene(&scene(&(text.clone() + "[solver]\ntolerance = 1e-10\n")), &tmp(), "t").unwrap();
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/hard_coating_steel.toml"),
+    )
+    .unwrap();
+    let tight = solve_scene(
+        &scene(&(text.clone() + "[solver]\ntolerance = 1e-10\n")),
+        &tmp(),
+        "t",
+    )
+    .unwrap();
     let plain = solve_scene(&scene(&text), &tmp(), "t").unwrap();
     let (c1, c0) = (tight.stick_radius.unwrap(), plain.stick_radius.unwrap());
     assert!((c1 - c0).abs() < 1e-8 * c0, "{c1} vs {c0}");
@@ -414,7 +430,8 @@ fn the_default_example_solves_at_a_tight_tolerance() {
 /// measured A/B-exact differences at these sizes are below 1e-2: docs/surface.md).
 #[test]
 fn exact_micro_slip_in_a_scene() {
-    let text = LAYERED.to_string() + "tangential = 10.0\nfriction = 0.4\napproximation = \"exact\"\n";
+    let text =
+        LAYERED.to_string() + "tangential = 10.0\nfriction = 0.4\napproximation = \"exact\"\n";
     let r = solve_scene(&scene(&text), &tmp(), "x").unwrap();
     let soft = solve_scene(
         &scene(&(LAYERED.to_string() + "tangential = 10.0\nfriction = 0.4\n")),
@@ -422,7 +439,11 @@ fn exact_micro_slip_in_a_scene() {
         "s",
     )
     .unwrap();
-    assert!(r.plan.iter().any(|p| p.method.contains("exact")), "{:?}", r.plan);
+    assert!(
+        r.plan.iter().any(|p| p.method.contains("exact")),
+        "{:?}",
+        r.plan
+    );
     let (c, x, d) = (
         r.stick_radius.unwrap(),
         r.stick_aspect.unwrap(),
@@ -448,7 +469,13 @@ fn exact_micro_slip_refusals() {
     let cycle = LAYERED.to_string()
         + "friction = 0.4\ntangential_amplitude = 5.0\napproximation = \"exact\"\n";
     for text in [dissimilar, cycle] {
-        let e = parse_scene(&text).err().map(|e| e.to_string()).unwrap_or_default();
-        assert!(e.contains("load.approximation") && e.contains("exact"), "{e}");
+        let e = parse_scene(&text)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(
+            e.contains("load.approximation") && e.contains("exact"),
+            "{e}"
+        );
     }
 }

@@ -94,7 +94,10 @@ fn hertz(p: f64) -> (f64, f64) {
 fn huber_classical_maxima() {
     // the literature's 0.62 p0 at z = 0.48a (Johnson, fig. 3.9), to the digits it prints
     let (v, z) = axis_max(NU);
-    assert!((v - 0.62).abs() < 5e-3 && (z - 0.48).abs() < 5e-3, "{v} {z}");
+    assert!(
+        (v - 0.62).abs() < 5e-3 && (z - 0.48).abs() < 5e-3,
+        "{v} {z}"
+    );
 }
 
 #[test]
@@ -119,16 +122,27 @@ fn homogeneous_pair_matches_huber_through_the_scene() {
     let est = num(&j, "subsurface_error_estimate");
     assert!(est.is_finite() && est < 1e-6 * vm, "{est}");
     let tol = 3e-8 * vm + est;
-    assert!((vm - k * p0).abs() < tol, "{vm} vs {}: {:e}", k * p0, vm / (k * p0) - 1.0);
+    assert!(
+        (vm - k * p0).abs() < tol,
+        "{vm} vs {}: {:e}",
+        k * p0,
+        vm / (k * p0) - 1.0
+    );
     // location: on the axis at z = 0.4805a; a flat maximum locates to the square root of the
     // value's accuracy, 1e-4 a is ample
     let at = vec3(&j, "max_von_mises_substrate_at");
-    assert!(at[0].hypot(at[1]) < 1e-4 * a && (at[2] - zk * a).abs() < 1e-4 * a, "{at:?}");
+    assert!(
+        at[0].hypot(at[1]) < 1e-4 * a && (at[2] - zk * a).abs() < 1e-4 * a,
+        "{at:?}"
+    );
     // the largest tension: the surface radial stress (1 - 2 nu) p0 / 3 at r = a
     let t = num(&j, "max_tension_substrate");
     assert!((t - (1.0 - 2.0 * NU) * p0 / 3.0).abs() < tol, "{t}");
     let at = vec3(&j, "max_tension_substrate_at");
-    assert!((at[0].hypot(at[1]) - a).abs() < 1e-6 * a && at[2].abs() < 1e-9 * a, "{at:?}");
+    assert!(
+        (at[0].hypot(at[1]) - a).abs() < 1e-6 * a && at[2].abs() < 1e-9 * a,
+        "{at:?}"
+    );
     // the margin: the yield strength over the largest von Mises at the given load
     let m = num(&j, "yield_margin");
     assert!((m - YIELD / (k * p0)).abs() < 1e-7 * m, "{m}");
@@ -150,7 +164,10 @@ fn first_yield_load_matches_hertz() {
     assert_eq!(j["first_yield_in"], "substrate");
     // the margin and the first-yield load agree: margin^3 = P_Y / P for Hertz
     let m = num(&j, "yield_margin");
-    assert!((m.powi(3) - got / LOAD).abs() < 1e-6 * m.powi(3), "{m} {got}");
+    assert!(
+        (m.powi(3) - got / LOAD).abs() < 1e-6 * m.powi(3),
+        "{m} {got}"
+    );
 }
 
 const COATED: &str = r#"
@@ -189,14 +206,29 @@ fn coated_scene_keys_equal_the_indicators_at_its_a_over_h() {
     let est = num(&j, "subsurface_error_estimate");
     let close = |key: &str, want: f64| {
         let v = num(&j, key);
-        assert!((v - want).abs() < 2e-8 * want.abs() + est, "{key}: {v} vs {want}");
+        assert!(
+            (v - want).abs() < 2e-8 * want.abs() + est,
+            "{key}: {v} vs {want}"
+        );
     };
     close("max_von_mises_coating", ind.coating_von_mises.value * pm);
     close("max_tension_coating", ind.coating_max_principal.value * pm);
-    close("max_von_mises_substrate", ind.substrate_von_mises.unwrap().value * pm);
-    close("max_tension_substrate", ind.substrate_max_principal.unwrap().value * pm);
-    close("interface_max_shear", ind.interface_shear.unwrap().value * pm);
-    close("interface_center_normal", ind.interface_normal_at_centre.unwrap().0 * pm);
+    close(
+        "max_von_mises_substrate",
+        ind.substrate_von_mises.unwrap().value * pm,
+    );
+    close(
+        "max_tension_substrate",
+        ind.substrate_max_principal.unwrap().value * pm,
+    );
+    close(
+        "interface_max_shear",
+        ind.interface_shear.unwrap().value * pm,
+    );
+    close(
+        "interface_center_normal",
+        ind.interface_normal_at_centre.unwrap().0 * pm,
+    );
     // positions in m: z into the body (the coating's von Mises peak at or above z = H)
     let at = vec3(&j, "max_von_mises_coating_at");
     let e = ind.coating_von_mises;
@@ -209,13 +241,21 @@ fn coated_scene_keys_equal_the_indicators_at_its_a_over_h() {
     let mc = 4e9 / num(&j, "max_von_mises_coating");
     let ms = 1.5e9 / num(&j, "max_von_mises_substrate");
     assert!((num(&j, "yield_margin") - mc.min(ms)).abs() < 1e-12 * mc.min(ms));
-    assert_eq!(j["yield_margin_in"], if mc < ms { "coating" } else { "substrate" });
+    assert_eq!(
+        j["yield_margin_in"],
+        if mc < ms { "coating" } else { "substrate" }
+    );
     // first yield: above the load when the margin exceeds 1, in a named layer
     let py = num(&j, "first_yield_load");
     assert!((py > 50.0) == (mc.min(ms) > 1.0), "{py}");
     assert!(j["first_yield_in"] == "coating" || j["first_yield_in"] == "substrate");
     // the maps: SVG + CSV of von Mises and the largest principal stress, no temporary left
-    let files: Vec<&str> = j["files"].as_array().unwrap().iter().map(|f| f.as_str().unwrap()).collect();
+    let files: Vec<&str> = j["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f.as_str().unwrap())
+        .collect();
     assert_eq!(files.len(), 4, "{files:?}");
     for f in &files {
         let text = std::fs::read_to_string(f).unwrap();
@@ -232,7 +272,10 @@ fn coated_scene_keys_equal_the_indicators_at_its_a_over_h() {
     }
     // the report shows the values in the scaling units too
     let text = coated_contact::scene::report(&s, &r);
-    assert!(text.contains("p_m") && text.contains("first yield"), "{text}");
+    assert!(
+        text.contains("p_m") && text.contains("first yield"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -242,7 +285,11 @@ fn rigid_substrate_has_no_substrate_keys() {
          poisson_ratio = 0.4\nyield_strength = 60e6\n[substrate]\nrigid = true\n[load]\nnormal = 5.0\n",
     );
     let j = json(&s, "rigid");
-    for key in ["max_von_mises_coating", "max_tension_coating", "interface_max_shear"] {
+    for key in [
+        "max_von_mises_coating",
+        "max_tension_coating",
+        "interface_max_shear",
+    ] {
         assert!(num(&j, key).is_finite(), "{key}");
     }
     for key in ["max_von_mises_substrate", "max_tension_substrate"] {
@@ -280,7 +327,11 @@ fn bad_yield_strengths_are_refused_by_name() {
     for (section, text, want) in [
         ("coating", "yield_strength = -1.0", "coating.yield_strength"),
         ("coating", "yield_strength = 0.0", "coating.yield_strength"),
-        ("substrate", "yield_strength = inf", "substrate.yield_strength"),
+        (
+            "substrate",
+            "yield_strength = inf",
+            "substrate.yield_strength",
+        ),
     ] {
         let s = COATED
             .replace("yield_strength = 4e9\n", "")
@@ -295,10 +346,16 @@ fn bad_yield_strengths_are_refused_by_name() {
     )
     .unwrap_err()
     .to_string();
-    assert!(e.contains("substrate.yield_strength") && e.contains("rigid"), "{e}");
+    assert!(
+        e.contains("substrate.yield_strength") && e.contains("rigid"),
+        "{e}"
+    );
     // a coating of no thickness has no strength of its own
     let e = parse_scene(&COATED.replace("thickness = 20e-6", "thickness = 0.0"))
         .unwrap_err()
         .to_string();
-    assert!(e.contains("coating.yield_strength") && e.contains("thickness 0"), "{e}");
+    assert!(
+        e.contains("coating.yield_strength") && e.contains("thickness 0"),
+        "{e}"
+    );
 }

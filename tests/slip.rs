@@ -1,11 +1,11 @@
 //! micro-slip: Cattaneo-Mindlin for homogeneous pairs, the no-slip limit c -> a, convergence,
 //! load control and refusals.
 
-use coated_contact::Accuracy;
 use coated_contact::limits::cattaneo_mindlin as cm;
 use coated_contact::slip::{Approximation, LoadState, SlipProblem};
 use coated_contact::tangential::solve_tangential;
 use coated_contact::transform::BetaRule;
+use coated_contact::Accuracy;
 use coated_contact::CoatedHalfSpace;
 
 /// Cattaneo-Mindlin: $(P_x/fP_z,\ \Delta\mu a/P_x,$ centre shear$)$ (`limits::cattaneo_mindlin`).

@@ -2,11 +2,11 @@
 //! coefficients and no-slip compliance: Hertz/Mindlin, Table 1 (rigid base), Table 2 and
 //! Table 3 Case 4 ($\Gamma = 2$).
 
-use coated_contact::Accuracy;
 use coated_contact::materials::CoatedHalfSpace;
 use coated_contact::normal::solve_normal;
 use coated_contact::surface::coefficients::surface_coefficients;
 use coated_contact::tangential::solve_tangential;
+use coated_contact::Accuracy;
 
 fn case(label: &str, m: CoatedHalfSpace, lam: f64, tangential: bool) -> (f64, f64, f64, f64) {
     let t0 = std::time::Instant::now();
@@ -26,20 +26,30 @@ fn case(label: &str, m: CoatedHalfSpace, lam: f64, tangential: bool) -> (f64, f6
     for l in &s.levels {
         println!(
             "  {} cells: a {:.7} approach {:.8} c3 {:.7} operator products (normal, stick) {:?}",
-            l.cells, l.contact_radius, l.approach, l.c3, (l.iterations.0, l.iterations.1)
+            l.cells,
+            l.contact_radius,
+            l.approach,
+            l.c3,
+            (l.iterations.0, l.iterations.1)
         );
     }
     let mut trel = 0.0;
     if let Some(t) = s.tangential {
-        let want = solve_tangential(m, lam, &Accuracy::default()).unwrap().compliance;
+        let want = solve_tangential(m, lam, &Accuracy::default())
+            .unwrap()
+            .compliance;
         trel = (t.compliance - want).abs() / want;
         worst = worst.max(trel / t.error_estimate);
         println!("{label} a/H = {lam} Cx mu1 a: surface {:.7} nystrom {want:.7} rel {trel:.2e} estimate {:.2e}", t.compliance, t.error_estimate);
     }
     println!("{label}: {secs:.1} s, worst error/estimate {worst:.2}");
-    let normal = [(s.c1 - n.c1) / n.c1, (s.c2 - n.c2) / n.c2, (s.c3 - n.c3) / n.c3]
-        .iter()
-        .fold(0.0f64, |a, v| a.max(v.abs()));
+    let normal = [
+        (s.c1 - n.c1) / n.c1,
+        (s.c2 - n.c2) / n.c2,
+        (s.c3 - n.c3) / n.c3,
+    ]
+    .iter()
+    .fold(0.0f64, |a, v| a.max(v.abs()));
     (normal, s.error_estimate, trel, worst)
 }
 
@@ -52,14 +62,35 @@ fn case(label: &str, m: CoatedHalfSpace, lam: f64, tangential: bool) -> (f64, f6
 fn coefficients_against_nystrom() {
     let cases = [
         ("Hertz", CoatedHalfSpace::homogeneous(0.3).unwrap(), 0.0),
-        ("Table 1", CoatedHalfSpace::rigid_substrate(0.3).unwrap(), 1.0),
-        ("Table 1", CoatedHalfSpace::rigid_substrate(0.3).unwrap(), 5.0),
-        ("Table 2", CoatedHalfSpace::new(2.0, 0.3, 0.28).unwrap(), 2.0),
+        (
+            "Table 1",
+            CoatedHalfSpace::rigid_substrate(0.3).unwrap(),
+            1.0,
+        ),
+        (
+            "Table 1",
+            CoatedHalfSpace::rigid_substrate(0.3).unwrap(),
+            5.0,
+        ),
+        (
+            "Table 2",
+            CoatedHalfSpace::new(2.0, 0.3, 0.28).unwrap(),
+            2.0,
+        ),
     ];
     for (label, m, lam) in cases {
         let (normal, _, tangential, worst) = case(label, m, lam, true);
-        assert!(normal < 2e-4, "{label} a/H = {lam}: normal coefficients off by {normal:.2e}");
-        assert!(tangential < 5e-4, "{label} a/H = {lam}: compliance off by {tangential:.2e}");
-        assert!(worst <= 1.0, "{label} a/H = {lam}: an error above its estimate ({worst:.2})");
+        assert!(
+            normal < 2e-4,
+            "{label} a/H = {lam}: normal coefficients off by {normal:.2e}"
+        );
+        assert!(
+            tangential < 5e-4,
+            "{label} a/H = {lam}: compliance off by {tangential:.2e}"
+        );
+        assert!(
+            worst <= 1.0,
+            "{label} a/H = {lam}: an error above its estimate ({worst:.2})"
+        );
     }
 }

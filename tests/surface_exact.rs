@@ -3,18 +3,22 @@
 //! (where the exact solution is Cattaneo's), and every output's error estimate at the default
 //! target $10^{-3}$ against a far-refined solve of the same problem.
 
-use coated_contact::Accuracy;
 use coated_contact::limits::cattaneo_mindlin;
 use coated_contact::materials::CoatedHalfSpace;
 use coated_contact::normal::solve_normal;
 use coated_contact::surface::exact::{ExactSlip, Refinement, SlipGrids};
+use coated_contact::Accuracy;
 
 fn exact(m: CoatedHalfSpace, lam: f64, ratio: f64, refinement: &Refinement) -> ExactSlip {
     let n = solve_normal(m, lam, &Accuracy::default()).unwrap();
     let mut g = SlipGrids::new(&n).unwrap();
     let t0 = std::time::Instant::now();
     let (e, _) = g.refine(ratio, refinement).unwrap();
-    let newton: Vec<_> = e.levels.iter().map(|l| (l.cells_across, l.counts)).collect();
+    let newton: Vec<_> = e
+        .levels
+        .iter()
+        .map(|l| (l.cells_across, l.counts))
+        .collect();
     println!(
         "  a/H = {lam} P_x/fP_z = {ratio}: target {:.0e}, {:.2} s, grid {}, estimate {:.1e}; per grid (cells across, Newton counts) {newton:?}",
         refinement.target,
@@ -26,7 +30,12 @@ fn exact(m: CoatedHalfSpace, lam: f64, ratio: f64, refinement: &Refinement) -> E
 }
 
 fn outputs(e: &ExactSlip) -> [f64; 4] {
-    [e.stick_ratio, e.stick_aspect, e.delta_mu1_a_over_px, e.center_symmetric_shear]
+    [
+        e.stick_ratio,
+        e.stick_aspect,
+        e.delta_mu1_a_over_px,
+        e.center_symmetric_shear,
+    ]
 }
 
 const NAMES: [&str; 4] = ["stick ratio", "aspect", "Delta mu1 a/P_x", "centre shear"];
@@ -53,8 +62,17 @@ fn cattaneo_mindlin_at_nu_zero() {
                 "  {}: exact {:.6} Cattaneo-Mindlin {:.6} error {err:.1e} estimate {:.1e}",
                 NAMES[k], got[k], want[k], e.estimates[k]
             );
-            assert!(err <= e.estimates[k], "{}: error {err:.2e} above the estimate {:.2e}", NAMES[k], e.estimates[k]);
-            assert!(err <= 1e-3 * want[k].abs(), "{}: error {err:.2e} beyond 1e-3", NAMES[k]);
+            assert!(
+                err <= e.estimates[k],
+                "{}: error {err:.2e} above the estimate {:.2e}",
+                NAMES[k],
+                e.estimates[k]
+            );
+            assert!(
+                err <= 1e-3 * want[k].abs(),
+                "{}: error {err:.2e} beyond 1e-3",
+                NAMES[k]
+            );
         }
     }
 }
@@ -86,7 +104,11 @@ fn estimates_against_far_refined() {
                 "  {}: {:.6} far-refined {:.6} difference {err:.1e}, estimate {:.1e} (+ far {:.1e}): ratio {:.2}",
                 NAMES[k], got[k], want[k], e.estimates[k], f.estimates[k], err / allowed
             );
-            assert!(err <= allowed, "{}: difference {err:.2e} above the estimates {allowed:.2e}", NAMES[k]);
+            assert!(
+                err <= allowed,
+                "{}: difference {err:.2e} above the estimates {allowed:.2e}",
+                NAMES[k]
+            );
         }
     }
 }

@@ -5,10 +5,10 @@
 
 mod surface_common;
 
-use coated_contact::Accuracy;
 use coated_contact::materials::CoatedHalfSpace;
 use coated_contact::slip::{Approximation, LoadState, SlipProblem};
 use coated_contact::surface::sphere::Request;
+use coated_contact::Accuracy;
 use surface_common::*;
 
 #[test]

@@ -5,7 +5,6 @@
 
 mod surface_common;
 
-use coated_contact::Accuracy;
 use coated_contact::limits::cattaneo_mindlin;
 use coated_contact::materials::CoatedHalfSpace;
 use coated_contact::surface::normal::IterationControls;
@@ -15,6 +14,7 @@ use coated_contact::surface::{
     FftPlanner, Grid, InfluenceCoefficients, NormalOperator, TangentialOperator,
 };
 use coated_contact::tangential::solve_tangential;
+use coated_contact::Accuracy;
 use surface_common::*;
 
 const CELLS: [usize; 4] = [45, 63, 91, 127];

@@ -33,13 +33,18 @@ fn scene(thickness: f64, modulus: f64, nu: f64, load: &str) -> String {
 }
 
 fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("coated-contact-sweep-{}-{name}", std::process::id()));
+    let d = std::env::temp_dir().join(format!(
+        "coated-contact-sweep-{}-{name}",
+        std::process::id()
+    ));
     std::fs::create_dir_all(&d).unwrap();
     d
 }
 
 fn cell<'a>(t: &'a Table, row: usize, column: &str) -> &'a Cell {
-    let c = t.column(column).unwrap_or_else(|| panic!("no column {column}: {:?}", t.columns));
+    let c = t
+        .column(column)
+        .unwrap_or_else(|| panic!("no column {column}: {:?}", t.columns));
     &t.rows[row][c]
 }
 
@@ -60,7 +65,11 @@ fn ranges_and_lists_make_the_product_with_the_last_axis_fastest() {
     assert_eq!(s.axes()[0].spacing, Spacing::Log);
     // the ends as written, the middle at the geometric mean
     assert_eq!((t[0], t[2]), (1e-5, 1e-4));
-    assert!((t[1] / (1e-5f64 * 1e-4).sqrt() - 1.0).abs() < 1e-15, "{}", t[1]);
+    assert!(
+        (t[1] / (1e-5f64 * 1e-4).sqrt() - 1.0).abs() < 1e-15,
+        "{}",
+        t[1]
+    );
     let v = |d: usize| -> Vec<f64> { s.values(d).iter().map(|v| v.as_float().unwrap()).collect() };
     assert_eq!(v(0), [1e-5, 250e9]);
     assert_eq!(v(1), [1e-5, 450e9]);
@@ -74,7 +83,10 @@ fn ranges_and_lists_make_the_product_with_the_last_axis_fastest() {
     .unwrap();
     let t = lin.axes()[0].numbers().unwrap();
     let want = [1e-5, 1.25e-5, 1.5e-5, 1.75e-5, 2e-5];
-    assert!(t.iter().zip(want).all(|(a, b)| (a - b).abs() <= 1e-20), "{t:?}");
+    assert!(
+        t.iter().zip(want).all(|(a, b)| (a - b).abs() <= 1e-20),
+        "{t:?}"
+    );
     assert_eq!(lin.axes()[0].spacing, Spacing::Linear);
 
     let strings = Sweep::parse(&format!(
@@ -84,24 +96,54 @@ fn ranges_and_lists_make_the_product_with_the_last_axis_fastest() {
     assert_eq!(strings.len(), 12);
     assert_eq!(strings.axes()[2].path, "load.approximation");
     assert_eq!(strings.values(1)[2].as_str(), Some("stiff"));
-    assert!(strings.scene_text(1).unwrap().contains("approximation = \"stiff\""));
+    assert!(strings
+        .scene_text(1)
+        .unwrap()
+        .contains("approximation = \"stiff\""));
 }
 
 #[test]
 fn malformed_ranges_are_refused_naming_the_key() {
     let with = |range: &str| {
-        Sweep::parse(&MAP.replace("{ from = 1e-5, to = 1e-4, steps = 3, spacing = \"log\" }", range))
+        Sweep::parse(&MAP.replace(
+            "{ from = 1e-5, to = 1e-4, steps = 3, spacing = \"log\" }",
+            range,
+        ))
     };
     let cases = [
-        ("{ from = 1e-5, to = 1e-4, steps = 0 }", "coating.thickness.steps"),
-        ("{ from = 1e-5, to = 1e-4, steps = 2.5 }", "coating.thickness.steps"),
-        ("{ from = 1e-5, to = 1e-4, steps = 1 }", "coating.thickness.steps"),
-        ("{ from = 1e-5, to = 1e-4, steps = 3, spacing = \"cubic\" }", "coating.thickness.spacing"),
-        ("{ from = -1e-5, to = 1e-4, steps = 3, spacing = \"log\" }", "coating.thickness.from"),
-        ("{ from = 1e-5, to = 0.0, steps = 3, spacing = \"log\" }", "coating.thickness.to"),
-        ("{ from = 1e-5, to = inf, steps = 3 }", "coating.thickness.to"),
+        (
+            "{ from = 1e-5, to = 1e-4, steps = 0 }",
+            "coating.thickness.steps",
+        ),
+        (
+            "{ from = 1e-5, to = 1e-4, steps = 2.5 }",
+            "coating.thickness.steps",
+        ),
+        (
+            "{ from = 1e-5, to = 1e-4, steps = 1 }",
+            "coating.thickness.steps",
+        ),
+        (
+            "{ from = 1e-5, to = 1e-4, steps = 3, spacing = \"cubic\" }",
+            "coating.thickness.spacing",
+        ),
+        (
+            "{ from = -1e-5, to = 1e-4, steps = 3, spacing = \"log\" }",
+            "coating.thickness.from",
+        ),
+        (
+            "{ from = 1e-5, to = 0.0, steps = 3, spacing = \"log\" }",
+            "coating.thickness.to",
+        ),
+        (
+            "{ from = 1e-5, to = inf, steps = 3 }",
+            "coating.thickness.to",
+        ),
         ("{ from = 1e-5, steps = 3 }", "coating.thickness.to"),
-        ("{ from = 1e-5, to = 1e-4, steps = 3, stride = 2 }", "coating.thickness.stride"),
+        (
+            "{ from = 1e-5, to = 1e-4, steps = 3, stride = 2 }",
+            "coating.thickness.stride",
+        ),
         ("[]", "coating.thickness"),
         ("[1e-5, nan]", "coating.thickness[1]"),
         ("[1e-5, [2e-5]]", "coating.thickness[1]"),
@@ -112,13 +154,20 @@ fn malformed_ranges_are_refused_naming_the_key() {
         let text = e.to_string();
         assert_eq!(invalid_field(e), field, "{range}: {text}");
     }
-    assert_eq!(invalid_field(Sweep::parse("[load\nnormal = 1").unwrap_err()), "sweep");
+    assert_eq!(
+        invalid_field(Sweep::parse("[load\nnormal = 1").unwrap_err()),
+        "sweep"
+    );
     // a product beyond the limit is refused before anything is allocated
-    let big = MAP.replace(
-        "youngs_modulus = 210e9",
-        "youngs_modulus = { from = 1e11, to = 3e11, steps = 1000000 }",
-    )
-    .replace("poisson_ratio = 0.3", "poisson_ratio = { from = 0.2, to = 0.3, steps = 1000000 }");
+    let big = MAP
+        .replace(
+            "youngs_modulus = 210e9",
+            "youngs_modulus = { from = 1e11, to = 3e11, steps = 1000000 }",
+        )
+        .replace(
+            "poisson_ratio = 0.3",
+            "poisson_ratio = { from = 0.2, to = 0.3, steps = 1000000 }",
+        );
     match Sweep::parse(&big) {
         Err(Error::TooLarge { field, .. }) => assert_eq!(field, "sweep"),
         other => panic!("{other:?}"),
@@ -137,7 +186,12 @@ fn every_row_is_its_scene_solved_alone_and_hertz_for_the_uncoated_pair() {
         .flat_map(|h| [(h, 250e9), (h, 450e9)])
         .enumerate()
     {
-        let r = solve_scene(&parse_scene(&scene(h, e, 0.25, "normal = 50.0")).unwrap(), &dir, "x").unwrap();
+        let r = solve_scene(
+            &parse_scene(&scene(h, e, 0.25, "normal = 50.0")).unwrap(),
+            &dir,
+            "x",
+        )
+        .unwrap();
         // the sweep solves each design as `solve` does: the same numbers, bit for bit
         assert_eq!(cell(&t, d, "design"), &Cell::Integer(d as i64));
         assert_eq!(cell(&t, d, "coating.thickness"), &Cell::Number(h));
@@ -166,9 +220,15 @@ fn every_row_is_its_scene_solved_alone_and_hertz_for_the_uncoated_pair() {
 #[test]
 fn an_invalid_region_is_recorded_and_the_rest_is_solved() {
     let text = MAP
-        .replace("poisson_ratio = 0.25", "poisson_ratio = { from = 0.3, to = 0.6, steps = 4 }")
+        .replace(
+            "poisson_ratio = 0.25",
+            "poisson_ratio = { from = 0.3, to = 0.6, steps = 4 }",
+        )
         .replace("[250e9, 450e9]", "[450e9, 0.0]")
-        .replace("{ from = 1e-5, to = 1e-4, steps = 3, spacing = \"log\" }", "2e-5");
+        .replace(
+            "{ from = 1e-5, to = 1e-4, steps = 3, spacing = \"log\" }",
+            "2e-5",
+        );
     let s = Sweep::parse(&text).unwrap();
     assert_eq!(s.len(), 8);
     let dir = tmp("invalid");
@@ -179,14 +239,27 @@ fn an_invalid_region_is_recorded_and_the_rest_is_solved() {
         let e = cell(&t, d, "coating.youngs_modulus").number().unwrap();
         let error = cell(&t, d, "error").text();
         if nu(d) >= 0.5 {
-            assert!(error.contains("coating.poisson_ratio") && error.contains("(-1, 0.5)"), "{error}");
+            assert!(
+                error.contains("coating.poisson_ratio") && error.contains("(-1, 0.5)"),
+                "{error}"
+            );
         } else if e == 0.0 {
-            assert!(error.contains("coating.youngs_modulus") && error.contains("> 0"), "{error}");
+            assert!(
+                error.contains("coating.youngs_modulus") && error.contains("> 0"),
+                "{error}"
+            );
         } else {
             assert_eq!(error, "", "design {d}");
-            let r = solve_scene(&parse_scene(&scene(2e-5, e, nu(d), "normal = 50.0")).unwrap(), &dir, "x")
-                .unwrap();
-            assert_eq!(cell(&t, d, "contact_radius"), &Cell::Number(r.contact_radius));
+            let r = solve_scene(
+                &parse_scene(&scene(2e-5, e, nu(d), "normal = 50.0")).unwrap(),
+                &dir,
+                "x",
+            )
+            .unwrap();
+            assert_eq!(
+                cell(&t, d, "contact_radius"),
+                &Cell::Number(r.contact_radius)
+            );
             solved += 1;
             continue;
         }
@@ -202,7 +275,13 @@ fn an_invalid_region_is_recorded_and_the_rest_is_solved() {
 /// the table's columns for a solved design: its `solve --json` keys, flattened by the
 /// documented rule (written out here independently of the sweep module).
 fn json_columns(prefix: &str, v: &serde_json::Value, out: &mut Vec<String>) {
-    let key = |k: &str| if prefix.is_empty() { k.to_string() } else { format!("{prefix}.{k}") };
+    let key = |k: &str| {
+        if prefix.is_empty() {
+            k.to_string()
+        } else {
+            format!("{prefix}.{k}")
+        }
+    };
     match v {
         serde_json::Value::Object(m) => m.iter().for_each(|(k, x)| json_columns(&key(k), x, out)),
         serde_json::Value::Array(a) if !a.is_empty() && a.iter().all(|x| x.is_number()) => {
@@ -214,14 +293,17 @@ fn json_columns(prefix: &str, v: &serde_json::Value, out: &mut Vec<String>) {
 
 #[test]
 fn columns_are_the_solve_json_keys_and_rows_do_not_depend_on_threads() {
-    let text = format!("{MAP}tangential = 5.0\nfriction = [0.3, 0.05]\napproximation = \"stiff\"\n");
+    let text =
+        format!("{MAP}tangential = 5.0\nfriction = [0.3, 0.05]\napproximation = \"stiff\"\n");
     let s = Sweep::parse(&text).unwrap();
     let dir = tmp("threads");
     let one = run(&s, Some(1), &dir, "t").unwrap();
     let two = run(&s, Some(2), &dir, "t").unwrap();
     assert_eq!(one, two, "rows and columns independent of the threads");
     // friction 0.05: P_x = 5 N >= f P_z = 2.5 N slides as a whole (no stick radius)
-    let sliding = (0..s.len()).filter(|&d| cell(&one, d, "gross_sliding") == &Cell::Bool(true)).count();
+    let sliding = (0..s.len())
+        .filter(|&d| cell(&one, d, "gross_sliding") == &Cell::Bool(true))
+        .count();
     assert_eq!(sliding, 6);
     assert_eq!(cell(&one, 1, "stick_radius"), &Cell::Empty);
     // the first design's JSON keys, in order, are the output columns
@@ -231,11 +313,25 @@ fn columns_are_the_solve_json_keys_and_rows_do_not_depend_on_threads() {
     json_columns("", &v, &mut keys);
     let outputs = &one.columns[4..one.columns.len() - 1];
     assert_eq!(&outputs[..keys.len()], keys.as_slice());
-    assert_eq!(one.columns[..4], ["design", "coating.thickness", "coating.youngs_modulus", "load.friction"]);
+    assert_eq!(
+        one.columns[..4],
+        [
+            "design",
+            "coating.thickness",
+            "coating.youngs_modulus",
+            "load.friction"
+        ]
+    );
     assert_eq!(one.columns.last().map(String::as_str), Some("error"));
     let plan: serde_json::Value = serde_json::from_str(&cell(&one, 0, "plan").text()).unwrap();
-    assert!(plan[0]["effect"].as_str().unwrap().starts_with("normal contact"));
-    assert_eq!(cell(&one, 0, "tangential_compliance"), &Cell::Number(r.tangential_compliance.unwrap()));
+    assert!(plan[0]["effect"]
+        .as_str()
+        .unwrap()
+        .starts_with("normal contact"));
+    assert_eq!(
+        cell(&one, 0, "tangential_compliance"),
+        &Cell::Number(r.tangential_compliance.unwrap())
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -270,7 +366,10 @@ fn the_command_writes_the_csv_and_the_design_map_and_refuses_bad_options() {
         &dir,
     );
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("wrote out/map.csv (6 designs, 0 failed)"), "{out}");
+    assert!(
+        out.contains("wrote out/map.csv (6 designs, 0 failed)"),
+        "{out}"
+    );
     let csv = std::fs::read_to_string(dir.join("out/map.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 7);
@@ -287,26 +386,64 @@ fn the_command_writes_the_csv_and_the_design_map_and_refuses_bad_options() {
 
     for (args, says) in [
         (vec!["sweep", "map.toml", "--threads", "0"], "1 to 1024"),
-        (vec!["sweep", "map.toml", "--plot", "coating.thickness,peak_pressure"], "X,Y,Z"),
-        (vec!["sweep", "map.toml", "--plot", "load.normal,coating.thickness,peak_pressure"], "load.normal"),
+        (
+            vec![
+                "sweep",
+                "map.toml",
+                "--plot",
+                "coating.thickness,peak_pressure",
+            ],
+            "X,Y,Z",
+        ),
+        (
+            vec![
+                "sweep",
+                "map.toml",
+                "--plot",
+                "load.normal,coating.thickness,peak_pressure",
+            ],
+            "load.normal",
+        ),
         (vec!["sweep", "missing.toml"], "missing.toml"),
     ] {
         let (code, _, err) = cli(&args, &dir);
         assert_eq!(code, 2, "{args:?}");
-        assert!(err.contains(says) && !err.contains("panicked"), "{args:?}: {err}");
+        assert!(
+            err.contains(says) && !err.contains("panicked"),
+            "{args:?}: {err}"
+        );
     }
     // every design failing: the table is written, and the exit status says so
-    std::fs::write(dir.join("bad.toml"), MAP.replace("poisson_ratio = 0.25", "poisson_ratio = [0.5, 0.7]")).unwrap();
+    std::fs::write(
+        dir.join("bad.toml"),
+        MAP.replace("poisson_ratio = 0.25", "poisson_ratio = [0.5, 0.7]"),
+    )
+    .unwrap();
     let (code, _, err) = cli(&["sweep", "bad.toml", "--out", "bad.csv"], &dir);
     assert_eq!(code, 2);
-    assert!(err.contains("every design failed") && err.contains("coating.poisson_ratio"), "{err}");
-    assert_eq!(std::fs::read_to_string(dir.join("bad.csv")).unwrap().lines().count(), 13);
+    assert!(
+        err.contains("every design failed") && err.contains("coating.poisson_ratio"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("bad.csv"))
+            .unwrap()
+            .lines()
+            .count(),
+        13
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 
 /// a JSON value of `solve --json` flattened by the documented rule, as `(column, value)`.
 fn json_cells(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, serde_json::Value)>) {
-    let key = |k: &str| if prefix.is_empty() { k.to_string() } else { format!("{prefix}.{k}") };
+    let key = |k: &str| {
+        if prefix.is_empty() {
+            k.to_string()
+        } else {
+            format!("{prefix}.{k}")
+        }
+    };
     match v {
         serde_json::Value::Object(m) => m.iter().for_each(|(k, x)| json_cells(&key(k), x, out)),
         serde_json::Value::Array(a) if !a.is_empty() && a.iter().all(|x| x.is_number()) => a
@@ -322,17 +459,40 @@ fn the_csv_rows_of_an_invalid_region_carry_errors_and_the_rest_equal_solve_json(
     let dir = tmp("region");
     // poisson_ratio 0.7 is outside (-1, 0.5): that half of the product must fail alone
     let text = MAP
-        .replace("poisson_ratio = 0.25", "poisson_ratio = { values = [0.25, 0.7] }")
+        .replace(
+            "poisson_ratio = 0.25",
+            "poisson_ratio = { values = [0.25, 0.7] }",
+        )
         .replace("[250e9, 450e9]", "450e9")
         .replace("steps = 3", "steps = 2")
         + "tangential = 5.0\nfriction = 0.3\n";
     std::fs::write(dir.join("region.toml"), &text).unwrap();
-    let (code, out, err) = cli(&["sweep", "region.toml", "--out", "region.csv", "--threads", "2"], &dir);
+    let (code, out, err) = cli(
+        &[
+            "sweep",
+            "region.toml",
+            "--out",
+            "region.csv",
+            "--threads",
+            "2",
+        ],
+        &dir,
+    );
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("(4 designs, 2 failed)"), "{out}");
     let mut reader = csv::Reader::from_path(dir.join("region.csv")).unwrap();
-    let header: Vec<String> = reader.headers().unwrap().iter().map(str::to_string).collect();
-    let col = |name: &str| header.iter().position(|c| c == name).unwrap_or_else(|| panic!("{name}: {header:?}"));
+    let header: Vec<String> = reader
+        .headers()
+        .unwrap()
+        .iter()
+        .map(str::to_string)
+        .collect();
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|c| c == name)
+            .unwrap_or_else(|| panic!("{name}: {header:?}"))
+    };
     let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
     assert_eq!(rows.len(), 4);
     let mut compared = 0;
@@ -342,10 +502,22 @@ fn the_csv_rows_of_an_invalid_region_carry_errors_and_the_rest_equal_solve_json(
         let h: f64 = row[col("coating.thickness")].parse().unwrap();
         let error = &row[col("error")];
         if nu > 0.5 {
-            assert!(error.contains("coating.poisson_ratio") && error.contains("0.7") && error.contains("(-1, 0.5)"), "{error}");
+            assert!(
+                error.contains("coating.poisson_ratio")
+                    && error.contains("0.7")
+                    && error.contains("(-1, 0.5)"),
+                "{error}"
+            );
             // a failed design: every output empty
             for (j, c) in header.iter().enumerate() {
-                if !["design", "coating.thickness", "coating.poisson_ratio", "error"].contains(&c.as_str()) {
+                if ![
+                    "design",
+                    "coating.thickness",
+                    "coating.poisson_ratio",
+                    "error",
+                ]
+                .contains(&c.as_str())
+                {
                     assert_eq!(&row[j], "", "design {d} column {c}");
                 }
             }
@@ -353,7 +525,12 @@ fn the_csv_rows_of_an_invalid_region_carry_errors_and_the_rest_equal_solve_json(
         }
         assert_eq!(error, "", "design {d}");
         // the same design written as a plain scene and solved by `solve --json`
-        let scene = scene(h, 450e9, nu, "normal = 50.0\ntangential = 5.0\nfriction = 0.3");
+        let scene = scene(
+            h,
+            450e9,
+            nu,
+            "normal = 50.0\ntangential = 5.0\nfriction = 0.3",
+        );
         std::fs::write(dir.join("one.toml"), scene).unwrap();
         let (code, json, err) = cli(&["solve", "one.toml", "--json"], &dir);
         assert_eq!(code, 0, "{err}");
@@ -365,7 +542,9 @@ fn the_csv_rows_of_an_invalid_region_carry_errors_and_the_rest_equal_solve_json(
             match x {
                 serde_json::Value::Number(n) => {
                     let want = n.as_f64().unwrap();
-                    let g: f64 = got.parse().unwrap_or_else(|_| panic!("design {d} {k}: {got:?}"));
+                    let g: f64 = got
+                        .parse()
+                        .unwrap_or_else(|_| panic!("design {d} {k}: {got:?}"));
                     // round-trip text: the very same f64
                     assert_eq!(g.to_bits(), want.to_bits(), "design {d} {k}: {g} vs {want}");
                     assert!(g.is_finite());
@@ -373,7 +552,11 @@ fn the_csv_rows_of_an_invalid_region_carry_errors_and_the_rest_equal_solve_json(
                 serde_json::Value::Bool(b) => assert_eq!(got, b.to_string().as_str(), "{k}"),
                 serde_json::Value::String(s) => assert_eq!(got, s.as_str(), "{k}"),
                 serde_json::Value::Null => assert_eq!(got, "", "{k}"),
-                other => assert_eq!(serde_json::from_str::<serde_json::Value>(got).unwrap(), other, "{k}"),
+                other => assert_eq!(
+                    serde_json::from_str::<serde_json::Value>(got).unwrap(),
+                    other,
+                    "{k}"
+                ),
             }
         }
         compared += 1;

@@ -2,12 +2,12 @@
 //! the substrate limit, convergence, and the F/F1/F2 kernel reduction against a brute-force
 //! route that integrates the beta products directly.
 
-use coated_contact::Accuracy;
 use coated_contact::fredholm::nystrom::half_range_rule;
 use coated_contact::kernels::LayeredBody;
 use coated_contact::tangential::{solve_tangential, TangentialKernels};
 use coated_contact::transform::BetaRule;
 use coated_contact::transform::TransformCache;
+use coated_contact::Accuracy;
 use coated_contact::{CoatedHalfSpace, PairCompliance};
 use faer::prelude::*;
 

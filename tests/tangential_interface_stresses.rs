@@ -6,9 +6,9 @@
 
 mod common;
 
-use coated_contact::Accuracy;
 use coated_contact::poisson::PoissonRule;
 use coated_contact::tangential::{solve_tangential, TangentialInterfaceStress};
+use coated_contact::Accuracy;
 use coated_contact::CoatedHalfSpace;
 
 use common::{radii, stress_cases as cases, worst_components};

@@ -3,9 +3,6 @@
 //! with its first-order edge correction measured by Richardson extrapolation of dense solves,
 //! and the substrate's Hertz contact); hard cases; the memory budget and the route.
 
-use coated_contact::Accuracy;
-use coated_contact::transform::TransformCache;
-use coated_contact::PairCompliance;
 use coated_contact::kernels::complex::{BodyKernel, Response};
 use coated_contact::kernels::LayeredBody;
 use coated_contact::limits::hertz::substrate_coefficients;
@@ -13,7 +10,10 @@ use coated_contact::limits::thin_layer::winkler_coefficients;
 use coated_contact::normal::solve_normal;
 use coated_contact::thin::route::{normal_coefficients, plan, Problem, Route};
 use coated_contact::thin::{solve_normal_fast, FastNormal, FastOptions, WideTransform};
+use coated_contact::transform::TransformCache;
+use coated_contact::Accuracy;
 use coated_contact::CoatedHalfSpace;
+use coated_contact::PairCompliance;
 
 mod common;
 
@@ -84,7 +84,11 @@ fn dense_twin_agrees_on_the_overlap() {
 /// $\lambda(C_1 - 1/2)$, $\lambda(1 - C_2/C_2^W)$, $\lambda(2 - C_3)$ on a rigid base.
 fn deviations(c: [f64; 3], lam: f64, nu: f64) -> [f64; 3] {
     let (_, w2, _) = winkler_coefficients(nu, lam);
-    [lam * (c[0] - 0.5), lam * (1.0 - c[1] / w2), lam * (2.0 - c[2])]
+    [
+        lam * (c[0] - 0.5),
+        lam * (1.0 - c[1] / w2),
+        lam * (2.0 - c[2]),
+    ]
 }
 
 /// on a rigid base $C_1 = \tfrac12 + e_1 H/a + e_2 (H/a)^2 + \dots$ (likewise $C_2$, $C_3$):
@@ -214,9 +218,14 @@ fn budget_and_route() {
         memory_budget: 1 << 20,
         ..Accuracy::default()
     };
-    let e = normal_coefficients(&cache, &pair, 1e4, &tight_acc).unwrap_err().to_string();
+    let e = normal_coefficients(&cache, &pair, 1e4, &tight_acc)
+        .unwrap_err()
+        .to_string();
     println!("refusal in {:.3} s: {e}", clock.elapsed().as_secs_f64());
-    assert!(e.contains("a_over_h") && e.contains("memory budget of 1 MB"), "{e}");
+    assert!(
+        e.contains("a_over_h") && e.contains("memory budget of 1 MB"),
+        "{e}"
+    );
     let body = LayeredBody::new(&m);
     let t = WideTransform::new(&BodyKernel::new(&body, Response::Normal), 2e4).unwrap();
     let e = solve_normal_fast(&t, 1e4, &tight).unwrap_err().to_string();
@@ -233,7 +242,10 @@ fn budget_and_route() {
         normal_coefficients(&cache, &pair, f64::NAN, &acc).is_err()
             && normal_coefficients(&cache, &pair, -1.0, &acc).is_err()
     );
-    assert!(solve_normal_fast(&t, 2e4, &o).is_err(), "range of the transform");
+    assert!(
+        solve_normal_fast(&t, 2e4, &o).is_err(),
+        "range of the transform"
+    );
 }
 
 /// the estimate is the measured error: at targets 1e-4, 1e-6, 1e-8 the true error against a
@@ -259,7 +271,10 @@ fn estimates_are_the_true_error() {
                 m.mu_ratio, s.error_estimate, s.nodes
             );
             assert!(true_err <= tol && s.error_estimate <= tol);
-            assert!(true_err <= 10.0 * s.error_estimate.max(floor), "understated");
+            assert!(
+                true_err <= 10.0 * s.error_estimate.max(floor),
+                "understated"
+            );
             if ratio >= 0.1 {
                 measured += 1;
             } else {

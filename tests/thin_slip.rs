@@ -138,7 +138,9 @@ fn dense_twin_agrees_on_the_overlap() {
             }
         }
     }
-    println!("worst: max rel {worst:.1e} (in units of 1e-10 over the target), max abs {worst_abs:.1e}");
+    println!(
+        "worst: max rel {worst:.1e} (in units of 1e-10 over the target), max abs {worst_abs:.1e}"
+    );
     // below the noise: refused (quickly, by the stall rule), not answered
     let e = fast_problem(&CoatedHalfSpace::new(1e3, 0.25, 0.3).unwrap(), 30.0, 1e-10)
         .solve(0.5, Approximation::Stiff)

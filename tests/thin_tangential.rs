@@ -3,7 +3,6 @@
 //! first-order edge coefficient from Richardson extrapolation of dense solves) and the
 //! substrate's Mindlin compliance at a/H = 1e3 and 1e4; hard cases.
 
-use coated_contact::Accuracy;
 use coated_contact::kernels::complex::{BodyKernel, Response};
 use coated_contact::kernels::LayeredBody;
 use coated_contact::tangential::solve_tangential;
@@ -11,6 +10,7 @@ use coated_contact::thin::route::{plan, tangential_compliance, Problem, Route};
 use coated_contact::thin::{
     solve_tangential_fast, FastOptions, FastTangential, TangentialTransforms, WideTransform,
 };
+use coated_contact::Accuracy;
 use coated_contact::CoatedHalfSpace;
 use std::f64::consts::PI;
 
@@ -18,10 +18,9 @@ mod common;
 
 fn fast(m: &CoatedHalfSpace, lam: f64, tol: f64) -> FastTangential {
     let body = LayeredBody::new(m);
-    let fl = WideTransform::new(&BodyKernel::new(&body, Response::Longitudinal), 2.0 * lam)
-        .unwrap();
-    let ft =
-        WideTransform::new(&BodyKernel::new(&body, Response::Transverse), 2.0 * lam).unwrap();
+    let fl =
+        WideTransform::new(&BodyKernel::new(&body, Response::Longitudinal), 2.0 * lam).unwrap();
+    let ft = WideTransform::new(&BodyKernel::new(&body, Response::Transverse), 2.0 * lam).unwrap();
     let o = FastOptions {
         tolerance: tol,
         ..FastOptions::default()
@@ -88,7 +87,9 @@ fn rigid_base_is_the_shear_spring_with_its_edge_correction() {
     let y = lams.map(|l| dev(dense(&m, l, 1e-11), l));
     let (s1, s2, lin) = common::richardson(lams, y);
     let uncertainty = (s1 - lin).abs();
-    println!("shear spring edge coefficient s1 = {s1:.6} (linear Richardson {lin:.6}), s2 = {s2:.4}");
+    println!(
+        "shear spring edge coefficient s1 = {s1:.6} (linear Richardson {lin:.6}), s2 = {s2:.4}"
+    );
     for (lam, tol) in [(1e3, 1e-9), (1e4, 1e-9)] {
         let f = fast(&m, lam, tol);
         let d = dev(f.compliance, lam);
@@ -103,7 +104,10 @@ fn rigid_base_is_the_shear_spring_with_its_edge_correction() {
             f.nodes,
             f.iterations
         );
-        assert!((d - pred).abs() <= uncertainty + own, "a/H {lam}: {d} vs {pred}");
+        assert!(
+            (d - pred).abs() <= uncertainty + own,
+            "a/H {lam}: {d} vs {pred}"
+        );
     }
 }
 
@@ -116,7 +120,10 @@ fn elastic_substrate_tends_to_its_mindlin_compliance() {
     let limit = m.mu_ratio * (2.0 - m.nu0) / 4.0;
     let a = (fast(&m, 1e3, 1e-8).compliance - limit).abs() / limit;
     let b = (fast(&m, 1e4, 1e-8).compliance - limit).abs() / limit;
-    println!("deviation from substrate Mindlin {a:.3e} (1e3), {b:.3e} (1e4), ratio {:.2}", a / b);
+    println!(
+        "deviation from substrate Mindlin {a:.3e} (1e3), {b:.3e} (1e4), ratio {:.2}",
+        a / b
+    );
     assert!((5.0..12.0).contains(&(a / b)), "ratio {}", a / b);
 }
 
@@ -137,15 +144,20 @@ fn hard_cases_and_route() {
         assert!(f.compliance.is_finite() && f.compliance > 0.0 && f.error_estimate <= 1e-8);
     }
     let o = FastOptions::default();
-    assert_eq!(plan(Problem::Tangential, 5.0, &o).unwrap().route, Route::Dense);
-    let (t, p) =
-        tangential_compliance(
-            &coated_contact::transform::TransformCache::new(),
-            &coated_contact::PairCompliance::identical(&CoatedHalfSpace::rigid_substrate(0.3).unwrap()),
-            60.0,
-            &coated_contact::Accuracy::default(),
-        )
-        .unwrap();
-    println!("a/H 60: {} -> {:.10} (est {:.1e})", p.name, t.compliance, t.error_estimate);
+    assert_eq!(
+        plan(Problem::Tangential, 5.0, &o).unwrap().route,
+        Route::Dense
+    );
+    let (t, p) = tangential_compliance(
+        &coated_contact::transform::TransformCache::new(),
+        &coated_contact::PairCompliance::identical(&CoatedHalfSpace::rigid_substrate(0.3).unwrap()),
+        60.0,
+        &coated_contact::Accuracy::default(),
+    )
+    .unwrap();
+    println!(
+        "a/H 60: {} -> {:.10} (est {:.1e})",
+        p.name, t.compliance, t.error_estimate
+    );
     assert!(p.name.contains("GMRES") && t.error_estimate <= 1e-8);
 }

@@ -6,8 +6,8 @@ use coated_contact::kernels::complex::{AnalyticKernel, BodyKernel, Response};
 use coated_contact::kernels::LayeredBody;
 use coated_contact::transform::far::{far_tail, WideTransform, X0};
 use coated_contact::transform::{direct, CosineTransform};
-use num_complex::Complex64;
 use coated_contact::CoatedHalfSpace;
+use num_complex::Complex64;
 
 fn pairs() -> Vec<CoatedHalfSpace> {
     vec![
@@ -21,7 +21,11 @@ fn pairs() -> Vec<CoatedHalfSpace> {
     ]
 }
 
-const RESPONSES: [Response; 3] = [Response::Normal, Response::Longitudinal, Response::Transverse];
+const RESPONSES: [Response; 3] = [
+    Response::Normal,
+    Response::Longitudinal,
+    Response::Transverse,
+];
 
 /// up to x = 400 the full table exists: F, F', F1, F2 of both routes agree to 1e-13 of the
 /// scale max(1, |F(0)|) (F2 relative to max(1, |F2|) as it grows linearly).
@@ -110,7 +114,9 @@ fn far_route_is_the_asymptotic_series_at_large_x() {
                 worst = worst.max((wide.value(x) - asym).abs() / asym.abs());
                 x *= 1.1;
             }
-            println!("{m:?} {which:?}: K'(0) = {k1:.6}, K'''(0) = {k3:.4}, max rel diff {worst:.1e}");
+            println!(
+                "{m:?} {which:?}: K'(0) = {k1:.6}, K'''(0) = {k3:.4}, max rel diff {worst:.1e}"
+            );
             assert!(worst < 1e-10, "{m:?} {which:?}: {worst:.1e}");
         }
     }

@@ -79,7 +79,10 @@ pub fn to_py(py: Python<'_>, failure: &Failure, at: Option<(usize, String)>) -> 
                     py,
                     "NotConvergedError",
                     message,
-                    &[("what", Some(what.clone())), ("detail", Some(detail.clone()))],
+                    &[
+                        ("what", Some(what.clone())),
+                        ("detail", Some(detail.clone())),
+                    ],
                     index,
                     PyRuntimeError::new_err,
                 ),

@@ -45,14 +45,28 @@ fn inputs(py: Python<'_>, q: &Query, arrays: &Bound<'_, PyDict>) -> PyResult<Inp
         let col = match item {
             Some(a) if !a.is_none() => {
                 let arr: PyReadonlyArray1<f64> = a.extract().map_err(|_| {
-                    py_err(py, Error::invalid(name, "not a float64 array", "a number or an array of numbers"))
+                    py_err(
+                        py,
+                        Error::invalid(
+                            name,
+                            "not a float64 array",
+                            "a number or an array of numbers",
+                        ),
+                    )
                 })?;
-                let v = arr.as_slice().map(<[f64]>::to_vec).or_else(|_| Ok::<_, PyErr>(arr.as_array().to_vec()))?;
+                let v = arr
+                    .as_slice()
+                    .map(<[f64]>::to_vec)
+                    .or_else(|_| Ok::<_, PyErr>(arr.as_array().to_vec()))?;
                 match n {
                     Some(m) if m != v.len() => {
                         return Err(py_err(
                             py,
-                            Error::invalid(name, format!("{} values", v.len()), &format!("{m} values, as the other inputs")),
+                            Error::invalid(
+                                name,
+                                format!("{} values", v.len()),
+                                &format!("{m} values, as the other inputs"),
+                            ),
                         ))
                     }
                     _ => n = Some(v.len()),
@@ -60,7 +74,12 @@ fn inputs(py: Python<'_>, q: &Query, arrays: &Bound<'_, PyDict>) -> PyResult<Inp
                 Some(v)
             }
             _ if q.optional.contains(name) => None,
-            _ => return Err(py_err(py, Error::invalid(name, "None", "a number or an array of numbers"))),
+            _ => {
+                return Err(py_err(
+                    py,
+                    Error::invalid(name, "None", "a number or an array of numbers"),
+                ))
+            }
         };
         columns.push(col);
     }
@@ -167,7 +186,11 @@ fn query<'py>(
                 _ => {
                     let v: Vec<String> = outcomes
                         .iter()
-                        .map(|o| get(o).and_then(|v| v.as_str().map(str::to_string)).unwrap_or_default())
+                        .map(|o| {
+                            get(o)
+                                .and_then(|v| v.as_str().map(str::to_string))
+                                .unwrap_or_default()
+                        })
                         .collect();
                     out.set_item(key, PyList::new(py, v)?)?;
                 }
@@ -205,9 +228,16 @@ fn queries_spec(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
 
 /// `solve(scene, out_dir, stem)`: the `solve --json` text of a scene (TOML text or dict).
 #[pyfunction]
-fn solve(py: Python<'_>, scene: &Bound<'_, PyAny>, out_dir: PathBuf, stem: String) -> PyResult<String> {
+fn solve(
+    py: Python<'_>,
+    scene: &Bound<'_, PyAny>,
+    out_dir: PathBuf,
+    stem: String,
+) -> PyResult<String> {
     let text = scenes::scene_text(scene).map_err(|e| py_err(py, e))?;
-    let (mut outcomes, _) = batch::run(py, 1, Some(1), true, |_| scenes::solve(&text, &out_dir, &stem))?;
+    let (mut outcomes, _) = batch::run(py, 1, Some(1), true, |_| {
+        scenes::solve(&text, &out_dir, &stem)
+    })?;
     match outcomes.pop() {
         Some(Ok(json)) => Ok(json),
         Some(Err(f)) => Err(errors::to_py(py, &f, None)),
@@ -226,13 +256,19 @@ fn check_scene(py: Python<'_>, scene: &Bound<'_, PyAny>) -> PyResult<()> {
 
 /// `sweep_axes(sweep)`: `(number of designs, [(path, values)])` in product order.
 #[pyfunction]
-fn sweep_axes<'py>(py: Python<'py>, sweep: &Bound<'py, PyAny>) -> PyResult<(usize, Bound<'py, PyList>)> {
+fn sweep_axes<'py>(
+    py: Python<'py>,
+    sweep: &Bound<'py, PyAny>,
+) -> PyResult<(usize, Bound<'py, PyList>)> {
     let s = scenes::sweep(sweep).map_err(|e| py_err(py, e))?;
     let axes = PyList::empty(py);
     for a in s.axes() {
         let values = PyList::empty(py);
         for v in &a.values {
-            values.append(scenes::cell(py, &coated_contact::sweep::table::input_cell(v))?)?;
+            values.append(scenes::cell(
+                py,
+                &coated_contact::sweep::table::input_cell(v),
+            )?)?;
         }
         axes.append((a.path.clone(), values))?;
     }
@@ -256,7 +292,8 @@ fn sweep<'py>(
     let designs: Vec<usize> = match designs {
         Some(d) => scenes::check_designs(&s, &d),
         None => {
-            let all: Vec<i64> = (0..s.len().min(coated_contact::sweep::MAX_ONE_RUN + 1) as i64).collect();
+            let all: Vec<i64> =
+                (0..s.len().min(coated_contact::sweep::MAX_ONE_RUN + 1) as i64).collect();
             scenes::check_designs(&s, &all)
         }
     }

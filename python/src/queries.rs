@@ -28,7 +28,13 @@ impl Options {
         let method = match method.unwrap_or("nystrom") {
             "nystrom" => Method::Nystrom,
             "galerkin" => Method::Galerkin,
-            other => return Err(Error::invalid("method", format!("{other:?}"), "\"nystrom\" or \"galerkin\"")),
+            other => {
+                return Err(Error::invalid(
+                    "method",
+                    format!("{other:?}"),
+                    "\"nystrom\" or \"galerkin\"",
+                ))
+            }
         };
         let approximation = match approximation.unwrap_or("soft") {
             "soft" => Approximation::Soft,
@@ -98,7 +104,11 @@ impl Inputs {
     pub fn design(&self, i: usize) -> Design<'_> {
         Design {
             names: self.names,
-            values: self.columns.iter().map(|c| c.as_ref().map(|c| c[i])).collect(),
+            values: self
+                .columns
+                .iter()
+                .map(|c| c.as_ref().map(|c| c[i]))
+                .collect(),
         }
     }
 }
@@ -182,7 +192,12 @@ pub static QUERIES: &[Query] = &[
         solve: |d, o| {
             check(d, None)?;
             let s = query::solver(d.need("tolerance")?)?;
-            json(query::normal(&s, &materials(d)?, d.need("a_over_h")?, o.method)?)
+            json(query::normal(
+                &s,
+                &materials(d)?,
+                d.need("a_over_h")?,
+                o.method,
+            )?)
         },
     },
     Query {
@@ -203,12 +218,24 @@ pub static QUERIES: &[Query] = &[
         solve: |d, o| {
             check(d, None)?;
             let s = query::solver(d.need("tolerance")?)?;
-            json(query::tangential(&s, &materials(d)?, d.need("a_over_h")?, o.method)?)
+            json(query::tangential(
+                &s,
+                &materials(d)?,
+                d.need("a_over_h")?,
+                o.method,
+            )?)
         },
     },
     Query {
         name: "slip",
-        inputs: &["mu_ratio", "nu1", "nu0", "a_over_h", "stick_ratio", "tolerance"],
+        inputs: &[
+            "mu_ratio",
+            "nu1",
+            "nu0",
+            "a_over_h",
+            "stick_ratio",
+            "tolerance",
+        ],
         optional: &["nu0"],
         options: &["approximation"],
         template: || {
@@ -242,7 +269,14 @@ pub static QUERIES: &[Query] = &[
     },
     Query {
         name: "fretting",
-        inputs: &["mu_ratio", "nu1", "nu0", "a_over_h", "cycle_amplitude", "tolerance"],
+        inputs: &[
+            "mu_ratio",
+            "nu1",
+            "nu0",
+            "a_over_h",
+            "cycle_amplitude",
+            "tolerance",
+        ],
         optional: &["nu0"],
         options: &["approximation"],
         template: || {
@@ -312,5 +346,9 @@ pub fn slip_problem(d: &Design) -> Result<SlipProblem> {
 
 /// the slip answer of design `d` on its group's problem.
 pub fn slip_on(problem: &SlipProblem, d: &Design, o: &Options) -> Result<Value> {
-    json(query::slip_of(problem, d.need("stick_ratio")?, o.approximation)?)
+    json(query::slip_of(
+        problem,
+        d.need("stick_ratio")?,
+        o.approximation,
+    )?)
 }

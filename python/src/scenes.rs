@@ -28,19 +28,31 @@ fn to_toml(obj: &Bound<'_, PyAny>, path: &str) -> Result<Value> {
         )
     };
     if obj.is_instance_of::<PyBool>() {
-        return obj.extract::<bool>().map(Value::Boolean).map_err(|_| bad("a boolean"));
+        return obj
+            .extract::<bool>()
+            .map(Value::Boolean)
+            .map_err(|_| bad("a boolean"));
     }
     if obj.is_instance_of::<PyInt>() {
         return match obj.extract::<i64>() {
             Ok(i) => Ok(Value::Integer(i)),
-            Err(_) => obj.extract::<f64>().map(Value::Float).map_err(|_| bad("an integer too large")),
+            Err(_) => obj
+                .extract::<f64>()
+                .map(Value::Float)
+                .map_err(|_| bad("an integer too large")),
         };
     }
     if obj.is_instance_of::<PyFloat>() {
-        return obj.extract::<f64>().map(Value::Float).map_err(|_| bad("a float"));
+        return obj
+            .extract::<f64>()
+            .map(Value::Float)
+            .map_err(|_| bad("a float"));
     }
     if obj.is_instance_of::<PyString>() {
-        return obj.extract::<String>().map(Value::String).map_err(|_| bad("a string"));
+        return obj
+            .extract::<String>()
+            .map(Value::String)
+            .map_err(|_| bad("a string"));
     }
     if let Ok(d) = obj.cast::<PyDict>() {
         let mut t = toml::Table::new();
@@ -58,7 +70,11 @@ fn to_toml(obj: &Bound<'_, PyAny>, path: &str) -> Result<Value> {
         return Ok(Value::Table(t));
     }
     if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
-        let items: Vec<Bound<'_, PyAny>> = obj.try_iter().map_err(|_| bad("a list"))?.flatten().collect();
+        let items: Vec<Bound<'_, PyAny>> = obj
+            .try_iter()
+            .map_err(|_| bad("a list"))?
+            .flatten()
+            .collect();
         let values = items
             .iter()
             .enumerate()
@@ -68,12 +84,18 @@ fn to_toml(obj: &Bound<'_, PyAny>, path: &str) -> Result<Value> {
     }
     // numpy scalars and other numbers: through float() / int()
     if obj.hasattr("__index__").unwrap_or(false) {
-        if let Ok(i) = obj.call_method0("__index__").and_then(|i| i.extract::<i64>()) {
+        if let Ok(i) = obj
+            .call_method0("__index__")
+            .and_then(|i| i.extract::<i64>())
+        {
             return Ok(Value::Integer(i));
         }
     }
     if obj.hasattr("__float__").unwrap_or(false) {
-        if let Ok(x) = obj.call_method0("__float__").and_then(|x| x.extract::<f64>()) {
+        if let Ok(x) = obj
+            .call_method0("__float__")
+            .and_then(|x| x.extract::<f64>())
+        {
             return Ok(Value::Float(x));
         }
     }
@@ -89,12 +111,20 @@ fn to_toml(obj: &Bound<'_, PyAny>, path: &str) -> Result<Value> {
 pub fn table(obj: &Bound<'_, PyAny>) -> Result<toml::Table> {
     if let Ok(text) = obj.extract::<String>() {
         return text.parse::<toml::Table>().map_err(|e| {
-            Error::invalid("scene", e.message().replace('`', ""), "TOML text, a path or a dict")
+            Error::invalid(
+                "scene",
+                e.message().replace('`', ""),
+                "TOML text, a path or a dict",
+            )
         });
     }
     match to_toml(obj, "")? {
         Value::Table(t) => Ok(t),
-        _ => Err(Error::invalid("scene", "not a dict", "TOML text, a path or a dict")),
+        _ => Err(Error::invalid(
+            "scene",
+            "not a dict",
+            "TOML text, a path or a dict",
+        )),
     }
 }
 

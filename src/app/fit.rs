@@ -71,7 +71,11 @@ pub fn parse_curve(text: &str) -> Result<Curve2> {
     for record in reader.records() {
         let record = record.map_err(|e| {
             let line = e.position().map_or(0, |p| p.line());
-            Error::invalid(&format!("data line {line}"), "the row", &format!("a CSV row ({e})"))
+            Error::invalid(
+                &format!("data line {line}"),
+                "the row",
+                &format!("a CSV row ({e})"),
+            )
         })?;
         let line = record.position().map_or(0, |p| p.line());
         let value = |c: usize, name: &str, unit: &str| -> Result<f64> {
@@ -183,7 +187,9 @@ impl Unknown {
             (Quantity::CoatingShear, BodyMaterial::Coated { coating, .. }) => {
                 Ok(coating.shear_modulus)
             }
-            (Quantity::CoatingThickness, BodyMaterial::Coated { thickness, .. }) if thickness > 0.0 => {
+            (Quantity::CoatingThickness, BodyMaterial::Coated { thickness, .. })
+                if thickness > 0.0 =>
+            {
                 Ok(thickness)
             }
             (Quantity::CoatingThickness, BodyMaterial::Coated { .. }) => {
@@ -379,7 +385,10 @@ impl LeastSquaresProblem<f64, Dyn, U1> for Problem<'_> {
         let b = self.model(self.x + STEP)?;
         Some(OMatrix::<f64, Dyn, U1>::from_iterator(
             a.len(),
-            a.iter().zip(&b).zip(self.data).map(|((p, q), d)| (q - p) / (STEP * d.1)),
+            a.iter()
+                .zip(&b)
+                .zip(self.data)
+                .map(|((p, q), d)| (q - p) / (STEP * d.1)),
         ))
     }
 }
@@ -424,12 +433,20 @@ pub fn fit(
     }
     let value = theta0 * problem.x.exp();
     // the Jacobian in the value itself, and the residuals in N
-    let model = problem
-        .model(problem.x)
-        .ok_or_else(|| problem.failure.borrow_mut().take().unwrap_or_else(|| Error::not_converged("fit", "model")))?;
-    let shifted = problem
-        .model(problem.x + STEP)
-        .ok_or_else(|| problem.failure.borrow_mut().take().unwrap_or_else(|| Error::not_converged("fit", "model")))?;
+    let model = problem.model(problem.x).ok_or_else(|| {
+        problem
+            .failure
+            .borrow_mut()
+            .take()
+            .unwrap_or_else(|| Error::not_converged("fit", "model"))
+    })?;
+    let shifted = problem.model(problem.x + STEP).ok_or_else(|| {
+        problem
+            .failure
+            .borrow_mut()
+            .take()
+            .unwrap_or_else(|| Error::not_converged("fit", "model"))
+    })?;
     let dv = value * STEP.exp_m1();
     let jtj: f64 = model
         .iter()
@@ -437,7 +454,11 @@ pub fn fit(
         .zip(data)
         .map(|((p, q), d)| ((q - p) / (dv * d.1)).powi(2))
         .sum();
-    let relative: f64 = model.iter().zip(data).map(|(p, d)| (p / d.1 - 1.0).powi(2)).sum();
+    let relative: f64 = model
+        .iter()
+        .zip(data)
+        .map(|(p, d)| (p / d.1 - 1.0).powi(2))
+        .sum();
     let rss: f64 = model.iter().zip(data).map(|(p, d)| (p - d.1).powi(2)).sum();
     let n = data.len();
     let std_error = (relative / (n as f64 - 1.0) / jtj).sqrt();
@@ -452,7 +473,10 @@ pub fn fit(
         files: vec![],
     };
     if !(result.value.is_finite() && result.std_error.is_finite()) {
-        return Err(Error::not_converged("fit", "a non-finite value or standard error"));
+        return Err(Error::not_converged(
+            "fit",
+            "a non-finite value or standard error",
+        ));
     }
     if let Some((dir, stem)) = out {
         result.files = write_fit(scene, unknown, &result, data, &model, dir, stem)?;
@@ -475,7 +499,10 @@ fn write_fit(
     let curve = loads_at_depths(&fitted, &fine)?;
     let svg = dir.join(format!("{stem}_fit.svg"));
     let csv = dir.join(format!("{stem}_fit.csv"));
-    let title = format!("fit of {} = {:.6e} +- {:.2e}", fit.unknown, fit.value, fit.std_error);
+    let title = format!(
+        "fit of {} = {:.6e} +- {:.2e}",
+        fit.unknown, fit.value, fit.std_error
+    );
     let panels = [
         Chart {
             title: &title,
@@ -502,7 +529,11 @@ fn write_fit(
             curves: vec![],
             markers: vec![Markers {
                 label: "residual".into(),
-                points: data.iter().zip(model).map(|(d, p)| (d.0, p - d.1)).collect(),
+                points: data
+                    .iter()
+                    .zip(model)
+                    .map(|(d, p)| (d.0, p - d.1))
+                    .collect(),
             }],
         },
     ];
@@ -512,6 +543,10 @@ fn write_fit(
         .zip(model)
         .map(|(d, p)| vec![d.0, d.1, *p, p - d.1])
         .collect();
-    write_csv(&csv, &["depth_m", "load_n", "fit_load_n", "residual_n"], &rows)?;
+    write_csv(
+        &csv,
+        &["depth_m", "load_n", "fit_load_n", "residual_n"],
+        &rows,
+    )?;
     Ok(vec![svg.display().to_string(), csv.display().to_string()])
 }

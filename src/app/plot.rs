@@ -692,7 +692,12 @@ pub fn write_slip_map(map: &SlipMap, svg: &Path) -> Result<()> {
     if map.value.len() != n || map.stick.len() != n || map.slip.len() != n || map.arrow_every == 0 {
         return Err(Error::invalid(
             "slip map",
-            format!("{} values for {} x {} cells", map.value.len(), map.nx, map.ny),
+            format!(
+                "{} values for {} x {} cells",
+                map.value.len(),
+                map.nx,
+                map.ny
+            ),
             "one value, stick flag and slip direction per cell, arrows every >= 1 cells",
         ));
     }
@@ -703,7 +708,10 @@ pub fn write_slip_map(map: &SlipMap, svg: &Path) -> Result<()> {
     root.present().map_err(|e| io_error(svg, e))
 }
 
-fn draw_slip_map<DB: DrawingBackend>(map: &SlipMap, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+fn draw_slip_map<DB: DrawingBackend>(
+    map: &SlipMap,
+    root: &DrawingArea<DB, Shift>,
+) -> DrawResult<DB> {
     let (x0, y0, h) = map.origin;
     let (xa, xb) = (x0 - 0.5 * h, x0 + (map.nx as f64 - 0.5) * h);
     let (ya, yb) = (y0 - 0.5 * h, y0 + (map.ny as f64 - 0.5) * h);
@@ -754,7 +762,10 @@ fn draw_slip_map<DB: DrawingBackend>(map: &SlipMap, root: &DrawingArea<DB, Shift
             let s = 0.5 * h;
             let other = |di: i64, dj: i64| -> bool {
                 let (a, b) = (i as i64 + di, j as i64 + dj);
-                a < 0 || b < 0 || a >= map.nx as i64 || b >= map.ny as i64
+                a < 0
+                    || b < 0
+                    || a >= map.nx as i64
+                    || b >= map.ny as i64
                     || !map.stick[idx(a as usize, b as usize)]
             };
             if other(-1, 0) {
@@ -771,7 +782,11 @@ fn draw_slip_map<DB: DrawingBackend>(map: &SlipMap, root: &DrawingArea<DB, Shift
             }
         }
     }
-    chart.draw_series(edges.into_iter().map(|e| PathElement::new(e, WHITE.stroke_width(2))))?;
+    chart.draw_series(
+        edges
+            .into_iter()
+            .map(|e| PathElement::new(e, WHITE.stroke_width(2))),
+    )?;
     // slip directions
     let k = map.arrow_every;
     let len = 0.8 * k as f64 * h;
@@ -797,7 +812,11 @@ fn draw_slip_map<DB: DrawingBackend>(map: &SlipMap, root: &DrawingArea<DB, Shift
             arrows.push(vec![back(1.0), (bx, by), back(-1.0)]);
         }
     }
-    chart.draw_series(arrows.into_iter().map(|a| PathElement::new(a, BLACK.stroke_width(1))))?;
+    chart.draw_series(
+        arrows
+            .into_iter()
+            .map(|a| PathElement::new(a, BLACK.stroke_width(1))),
+    )?;
     let mut bar = ChartBuilder::on(&bar_area)
         .margin_top(50)
         .margin_bottom(50)

@@ -54,9 +54,9 @@ impl Progress {
     /// stderr is not a terminal); [`Self::advance`] may be called from any thread.
     pub fn counter(total: u64, what: &str) -> Self {
         let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
-        if let Ok(style) =
-            ProgressStyle::with_template("{elapsed:>4} [{bar:30}] {pos}/{len} {msg} ({per_sec}, {eta} left)")
-        {
+        if let Ok(style) = ProgressStyle::with_template(
+            "{elapsed:>4} [{bar:30}] {pos}/{len} {msg} ({per_sec}, {eta} left)",
+        ) {
             bar.set_style(style.progress_chars("=> "));
         }
         bar.set_message(what.to_string());

@@ -34,10 +34,10 @@
 
 use std::f64::consts::PI;
 
-use crate::Accuracy;
 use crate::error::{Error, Result};
 use crate::materials::CoatedHalfSpace;
 use crate::normal::solve_normal;
+use crate::Accuracy;
 
 use super::invariants::{principal, von_mises};
 use super::stress::{finish, ring, DepthSlice, FieldRule, Region, Stress, StressField};
@@ -302,7 +302,11 @@ fn search(
         for (ir, &rho) in rhos.iter().enumerate() {
             let sums = slice.sums(rho)?;
             // on the axis the angle is immaterial
-            let angles = if rho == 0.0 { &thetas[..1] } else { &thetas[..] };
+            let angles = if rho == 0.0 {
+                &thetas[..1]
+            } else {
+                &thetas[..]
+            };
             for (it, s) in ring(&sums, angles)?.iter().enumerate() {
                 for (b, t) in best.iter_mut().zip(targets) {
                     let v = t.of(s);

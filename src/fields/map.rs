@@ -74,7 +74,11 @@ pub fn maps(
         ));
     }
     if quantities.is_empty() {
-        return Err(Error::invalid("map quantities", "none", "at least one quantity"));
+        return Err(Error::invalid(
+            "map quantities",
+            "none",
+            "at least one quantity",
+        ));
     }
     let ok = |r: (f64, f64)| r.0.is_finite() && r.1.is_finite() && r.1 > r.0;
     if !ok(x_range) {

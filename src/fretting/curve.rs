@@ -120,10 +120,7 @@ impl Shape {
     /// $u = 1 - (1-q)^{1/3}$, safeguarded by bisection; $\gamma = 0$ when `load` is at or above
     /// the curve's end $g(0)$ (gross sliding).
     pub fn point(&self, load: f64) -> Point {
-        let at = |u: f64| Point {
-            stick: 1.0 - u,
-            u,
-        };
+        let at = |u: f64| Point { stick: 1.0 - u, u };
         if load <= 0.0 {
             return at(0.0);
         }
@@ -166,10 +163,7 @@ impl Shape {
             .zip(&rule.1)
             .map(|(&x, &w)| {
                 let u = half * (1.0 + x);
-                let q = Point {
-                    stick: 1.0 - u,
-                    u,
-                };
+                let q = Point { stick: 1.0 - u, u };
                 w * self.nonlinear(q) * self.load_rate(q)
             })
             .sum::<f64>()
@@ -250,7 +244,11 @@ impl LoadingCurve {
         }
         let lam = problem.a_over_h();
         let tol = problem.accuracy().tolerance;
-        let node_tol = |gamma: f64| (1e-2 * tol).max(1e-12).max(20.0 * rounding_floor(lam, gamma));
+        let node_tol = |gamma: f64| {
+            (1e-2 * tol)
+                .max(1e-12)
+                .max(20.0 * rounding_floor(lam, gamma))
+        };
         // node values (g, h, estimate) at each level
         let mut solves = 0;
         let mut n = N_START;
@@ -350,10 +348,7 @@ impl LoadingCurve {
             let mut last = (f64::INFINITY, f64::INFINITY);
             for i in 0..=m {
                 let u = i as f64 / m as f64;
-                let p = Point {
-                    stick: 1.0 - u,
-                    u,
-                };
+                let p = Point { stick: 1.0 - u, u };
                 let (q, d) = (shape.load(p), shape.displacement(p));
                 // a fall within the curve's own accuracy is no evidence
                 let slack = 1e-13 + 10.0 * self.error_estimate() * q.max(d);
@@ -416,7 +411,10 @@ impl LoadingCurve {
 
     /// the stick ratio $c/a$ under monotonic loading to $q = P_x/(fP_z) \in [0, 1]$.
     pub fn stick_ratio(&self, load_ratio: f64) -> Result<f64> {
-        Ok(self.coarse.point(check_unit("load_ratio", load_ratio)?).stick)
+        Ok(self
+            .coarse
+            .point(check_unit("load_ratio", load_ratio)?)
+            .stick)
     }
 
     /// the relative displacement $s_l = 2\Delta\mu_1a/(fP_z)$ under monotonic loading to

@@ -201,9 +201,16 @@ impl Cycle<'_> {
             loop_tangent_stiffness: tangent,
             error_estimate: e_s.max(e_w).max(e_t).max(no_slip.error_estimate),
         };
-        let finite = [s, w, out.secant_stiffness, out.reversal_stiffness, tangent, out.error_estimate]
-            .iter()
-            .all(|v| v.is_finite());
+        let finite = [
+            s,
+            w,
+            out.secant_stiffness,
+            out.reversal_stiffness,
+            tangent,
+            out.error_estimate,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
         if !finite || w <= 0.0 {
             return Err(Error::not_converged(
                 "fretting cycle",

@@ -58,7 +58,9 @@ impl<'a> LoadHistory<'a> {
     fn branch(&self, q: f64) -> f64 {
         match self.reversals.last() {
             None => q.signum() * self.curve.virgin(q.abs()),
-            Some(&(qr, sr)) => sr + (q - qr).signum() * 2.0 * self.curve.virgin(0.5 * (q - qr).abs()),
+            Some(&(qr, sr)) => {
+                sr + (q - qr).signum() * 2.0 * self.curve.virgin(0.5 * (q - qr).abs())
+            }
         }
     }
 

@@ -62,7 +62,11 @@ mod tests {
     #[test]
     fn reproduces_polynomials_and_nests() {
         for n in [4, 8, 16, 32] {
-            let p = |x: f64| (0..n - 1).map(|j| (0.3 * j as f64 - 1.0) * x.powi(j as i32)).sum::<f64>();
+            let p = |x: f64| {
+                (0..n - 1)
+                    .map(|j| (0.3 * j as f64 - 1.0) * x.powi(j as i32))
+                    .sum::<f64>()
+            };
             let v: Vec<f64> = interior_nodes(n).iter().map(|&x| p(x)).collect();
             let s = interpolant(n, &v);
             let worst = (0..=50)

@@ -91,7 +91,8 @@ pub fn surface_cycle(
     if steps == 0 {
         return Err(Error::invalid("steps", steps, "at least 1 step per branch"));
     }
-    let (_, fields) = contact.solve_level(cells, half_width, &Request::default(), controls, planner)?;
+    let (_, fields) =
+        contact.solve_level(cells, half_width, &Request::default(), controls, planner)?;
     let grid = fields.grid;
     let coefficients = InfluenceCoefficients::new(&contact.pair, &grid);
     let mut op = TangentialOperator::new(&coefficients, planner);

@@ -184,7 +184,11 @@ pub fn solve_mode_field(
 /// the antiplane field $(W, \sigma_{yz}, s_{xy})$ at `depth` under $\sigma_{yz}(0) = -1$,
 /// $u_y = W e^{i\xi x}$, $\sigma_{xy} = i s_{xy}$, in the raw basis $e^{\pm\xi z}$ (layer) and
 /// $e^{-\xi z}$ (substrate), solved numerically; with the residual.
-pub fn solve_antiplane_field(materials: &CoatedHalfSpace, beta: f64, depth: f64) -> ([f64; 3], f64) {
+pub fn solve_antiplane_field(
+    materials: &CoatedHalfSpace,
+    beta: f64,
+    depth: f64,
+) -> ([f64; 3], f64) {
     let k = beta;
     let rigid = materials.is_rigid_substrate();
     let n = if rigid { 2 } else { 3 };

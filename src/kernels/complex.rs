@@ -224,9 +224,15 @@ mod tests {
         let mut worst = 0.0f64;
         for m in cases {
             let body = LayeredBody::new(&m);
-            for which in [Response::Normal, Response::Longitudinal, Response::Transverse] {
+            for which in [
+                Response::Normal,
+                Response::Longitudinal,
+                Response::Transverse,
+            ] {
                 let k = BodyKernel::new(&body, which);
-                let scale = (0..40).map(|i| k.value(0.1 * i as f64).abs()).fold(1.0, f64::max);
+                let scale = (0..40)
+                    .map(|i| k.value(0.1 * i as f64).abs())
+                    .fold(1.0, f64::max);
                 let mut b = 1e-4;
                 while b < 30.0 {
                     let d = (k.complex(Complex64::new(b, 0.0)) - k.value(b)).norm() / scale;
@@ -249,7 +255,8 @@ mod tests {
         for &(x, y) in &[(0.3, 0.1), (0.9, 0.2), (2.0, 0.7), (5.0, 1.0)] {
             let z = Complex64::new(x, y);
             let dx = (k.complex(z + h) - k.complex(z - h)) / (2.0 * h);
-            let dy = (k.complex(z + Complex64::new(0.0, h)) - k.complex(z - Complex64::new(0.0, h)))
+            let dy = (k.complex(z + Complex64::new(0.0, h))
+                - k.complex(z - Complex64::new(0.0, h)))
                 / (2.0 * h);
             let d = (dy - Complex64::new(0.0, 1.0) * dx).norm();
             assert!(d < 1e-8 * (1.0 + dx.norm()), "at {z}: {d:.2e}");

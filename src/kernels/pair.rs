@@ -207,7 +207,12 @@ impl PairCompliance {
         self.nu
     }
 
-    fn sum(&self, weight: impl Fn(&CoatingTerm) -> f64, k: impl Fn(&LayeredBody, f64) -> f64, beta: f64) -> f64 {
+    fn sum(
+        &self,
+        weight: impl Fn(&CoatingTerm) -> f64,
+        k: impl Fn(&LayeredBody, f64) -> f64,
+        beta: f64,
+    ) -> f64 {
         match self.terms.as_slice() {
             [t] if t.thickness_ratio == 1.0 && weight(t) == 1.0 => k(&t.layer, beta),
             terms => terms
@@ -224,12 +229,20 @@ impl PairCompliance {
 
     /// $K_L(\beta) = \sum_i w_i K_L^{(i)}(\beta H_i/H)$.
     pub fn longitudinal(&self, beta: f64) -> f64 {
-        self.sum(|t| t.normal_weight, LayeredBody::tangential_longitudinal, beta)
+        self.sum(
+            |t| t.normal_weight,
+            LayeredBody::tangential_longitudinal,
+            beta,
+        )
     }
 
     /// $K_T(\beta) = \sum_i (1/\mu_i)/s_T\,K_T^{(i)}(\beta H_i/H)$.
     pub fn transverse(&self, beta: f64) -> f64 {
-        self.sum(|t| t.transverse_weight, LayeredBody::tangential_transverse, beta)
+        self.sum(
+            |t| t.transverse_weight,
+            LayeredBody::tangential_transverse,
+            beta,
+        )
     }
 
     /// the response function `which` at $\beta$ ([`Self::normal`], [`Self::longitudinal`],
@@ -321,7 +334,9 @@ impl Coupling {
                     (
                         sign * (1.0 - 2.0 * e.poisson_ratio) / e.shear_modulus,
                         e.normal_compliance(),
-                        b.material.layered().map(|(m, h)| (LayeredBody::new(&m), h / a)),
+                        b.material
+                            .layered()
+                            .map(|(m, h)| (LayeredBody::new(&m), h / a)),
                     )
                 })
             })
@@ -329,13 +344,15 @@ impl Coupling {
         // the sums of the numerator and denominator at k = xi a; `None` is the short-wave
         // limit, where every layered term has vanished
         let sums = |k: Option<f64>| -> (f64, f64) {
-            parts.iter().fold((0.0, 0.0), |(c, n), (cc, cn, l)| match (l, k) {
-                (Some((body, scale)), Some(k)) => (
-                    c + cc * (1.0 + body.coupling(k * scale)),
-                    n + cn * (1.0 + body.normal(k * scale)),
-                ),
-                _ => (c + cc, n + cn),
-            })
+            parts
+                .iter()
+                .fold((0.0, 0.0), |(c, n), (cc, cn, l)| match (l, k) {
+                    (Some((body, scale)), Some(k)) => (
+                        c + cc * (1.0 + body.coupling(k * scale)),
+                        n + cn * (1.0 + body.normal(k * scale)),
+                    ),
+                    _ => (c + cc, n + cn),
+                })
         };
         let beta = |(c, n): (f64, f64)| (0.5 * c / n).abs();
         let surfaces = beta(sums(None));

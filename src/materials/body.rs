@@ -176,7 +176,10 @@ fn check_material(field: &str, material: &BodyMaterial) -> Result<()> {
             if ratio.is_nan() || ratio > super::MU_RATIO_MAX {
                 return Err(Error::invalid(
                     &format!("{field}.coating modulus"),
-                    format!("{:e} Pa ({ratio:e} times the substrate's)", coating.shear_modulus),
+                    format!(
+                        "{:e} Pa ({ratio:e} times the substrate's)",
+                        coating.shear_modulus
+                    ),
                     &format!(
                         "a coating at most {:e} times stiffer than its substrate (beyond, a plate \
                          on a foundation: the solvers cannot resolve it in bounded time)",

@@ -5,9 +5,9 @@
 //! $\Gamma = 0$ is a rigid substrate (then $\nu_0$ plays no part); $\Gamma = 1$ with
 //! $\nu_1 = \nu_0$ is a homogeneous body.
 
-use crate::error::Result;
 use super::check_poisson;
 use crate::error::Error;
+use crate::error::Result;
 
 /// the largest layer-over-substrate modulus ratio $\Gamma$ solved: beyond it the coating is a
 /// plate on a foundation whose bending length $\sim H\Gamma^{1/3}$ narrows the kernel's

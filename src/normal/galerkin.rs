@@ -50,10 +50,10 @@ use std::f64::consts::PI;
 
 use faer::Mat;
 
+use crate::accuracy::Accuracy;
 use crate::error::{Error, Result};
 use crate::fredholm::chebyshev::{fejer_half, fejer_half_nodes, half_angles, quadrature_sizes};
 use crate::fredholm::nystrom::solve_system;
-use crate::accuracy::Accuracy;
 use crate::kernels::PairCompliance;
 use crate::materials::check_non_negative;
 use crate::transform::{ChebSeries, CosineTransform, TransformCache};

@@ -33,8 +33,8 @@ mod stresses;
 mod traction;
 
 pub use galerkin::solve_normal_galerkin;
-pub use resolution::{coefficients_at_resolution, Method};
-pub use solve::{rounding_floor, solve_normal, NormalSolution};
 pub(crate) use galerkin::solve_normal_galerkin_with;
+pub use resolution::{coefficients_at_resolution, Method};
 pub(crate) use solve::solve_normal_with;
+pub use solve::{rounding_floor, solve_normal, NormalSolution};
 pub use stresses::InterfaceStress;

@@ -5,11 +5,11 @@ use std::sync::Arc;
 
 use faer::Mat;
 
+use crate::accuracy::Accuracy;
 use crate::error::{Error, Result};
 use crate::extremum::maximize;
 use crate::fredholm::adaptive::refine;
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
-use crate::accuracy::Accuracy;
 use crate::kernels::{LayeredBody, PairCompliance};
 use crate::materials::check_non_negative;
 use crate::quadrature::gauss_legendre_on;

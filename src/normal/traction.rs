@@ -30,7 +30,11 @@ impl NormalSolution {
         if cos.len() > 2 {
             cos[2] -= edge;
         }
-        let peak = cos.iter().map(|c| c.abs()).sum::<f64>().max(f64::MIN_POSITIVE);
+        let peak = cos
+            .iter()
+            .map(|c| c.abs())
+            .sum::<f64>()
+            .max(f64::MIN_POSITIVE);
         SurfaceTraction {
             parts: vec![TractionPart::Pressure(Spectrum {
                 pieces: vec![Piece::centred(1.0, cos, vec![])],

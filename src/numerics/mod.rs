@@ -72,7 +72,9 @@ pub fn legendre(x: f64, p: &mut [f64], mut d: Option<&mut [f64]>) {
             _ => {
                 let kf = k as f64;
                 let v = ((2.0 * kf - 1.0) * x * p[k - 1] - (kf - 1.0) * p[k - 2]) / kf;
-                let dv = d.as_deref().map_or(0.0, |d| d[k - 2] + (2.0 * kf - 1.0) * p[k - 1]);
+                let dv = d
+                    .as_deref()
+                    .map_or(0.0, |d| d[k - 2] + (2.0 * kf - 1.0) * p[k - 1]);
                 (v, dv)
             }
         };
@@ -108,7 +110,11 @@ mod tests {
         for &th in &[0.1, 1.0, 2.5] {
             let t = f64::cos(th);
             let c = [0.3, -1.0, 0.25, 2.0];
-            let want: f64 = c.iter().enumerate().map(|(k, ck)| ck * (k as f64 * th).cos()).sum();
+            let want: f64 = c
+                .iter()
+                .enumerate()
+                .map(|(k, ck)| ck * (k as f64 * th).cos())
+                .sum();
             assert!((clenshaw(&c, t) - want).abs() < 1e-14);
             let (a, b) = clenshaw_pair(&c, t, &c, -t);
             assert!((a - want).abs() < 1e-14 && (b - clenshaw(&c, -t)).abs() < 1e-15);

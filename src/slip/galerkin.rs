@@ -39,13 +39,13 @@ use faer::Mat;
 use super::solve::{
     level_outputs, output_change, rounding_floor, Approximation, SlipProblem, SlipSolution,
 };
+use crate::accuracy::Accuracy;
 use crate::error::{Error, Result};
 use crate::fredholm::adaptive::refine;
 use crate::fredholm::chebyshev::{even, fejer_half, half_angles, volterra_coefficients};
 use crate::fredholm::nystrom::solve_system;
 use crate::quadrature::gauss_legendre_on;
 use crate::tangential::TangentialKernels;
-use crate::accuracy::Accuracy;
 use crate::transform::TransformCache;
 
 /// the slip Galerkin solver's default first number of Chebyshev terms per unknown.

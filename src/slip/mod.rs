@@ -30,7 +30,5 @@ mod solve;
 mod traction;
 
 pub use galerkin::{solve_slip_galerkin, solve_slip_galerkin_with};
-pub use solve::{
-    rounding_floor, Approximation, LoadState, SlipProblem, SlipSolution, STICK_RANGE,
-};
 pub(crate) use solve::{level_outputs, output_change};
+pub use solve::{rounding_floor, Approximation, LoadState, SlipProblem, SlipSolution, STICK_RANGE};

@@ -55,7 +55,12 @@ pub struct NewtonCounts {
     pub products: usize,
 }
 
-fn check_inputs(grid: &Grid, bound: &[f64], load: (f64, f64), previous: &TractionState) -> Result<()> {
+fn check_inputs(
+    grid: &Grid,
+    bound: &[f64],
+    load: (f64, f64),
+    previous: &TractionState,
+) -> Result<()> {
     let n = grid.len();
     if bound.len() != n || bound.iter().any(|g| !(g.is_finite() && *g >= 0.0)) {
         return Err(Error::invalid(
@@ -82,7 +87,10 @@ fn check_inputs(grid: &Grid, bound: &[f64], load: (f64, f64), previous: &Tractio
     if load.0.hypot(load.1) >= capacity {
         return Err(Error::invalid(
             "tangential_load",
-            format!("{:.6e} (friction capacity {capacity:.6e})", load.0.hypot(load.1)),
+            format!(
+                "{:.6e} (friction capacity {capacity:.6e})",
+                load.0.hypot(load.1)
+            ),
             "below the friction capacity f P_z (else the contact slides as a whole)",
         ));
     }
@@ -137,7 +145,13 @@ pub fn solve_slip_newton(
                 by: &zero,
                 sum: (target.0 - before.0, target.1 - before.1),
             };
-            let st = lp.solve(&zero, &zero, Preconditioning::Symbol, 1e-3, controls.max_iterations)?;
+            let st = lp.solve(
+                &zero,
+                &zero,
+                Preconditioning::Symbol,
+                1e-3,
+                controls.max_iterations,
+            )?;
             counts.products += st.iterations + 2;
             let qx: Vec<f64> = (0..n).map(|k| q0x[k] + st.x[k]).collect();
             let qy: Vec<f64> = (0..n).map(|k| q0y[k] + st.y[k]).collect();
@@ -239,7 +253,13 @@ pub fn solve_slip_newton(
             by: &rhs_y,
             sum: (target.0 - sum_b.0, target.1 - sum_b.1),
         };
-        let sol = lp.solve(&y0x, &y0y, Preconditioning::Symbol, inner, controls.max_iterations)?;
+        let sol = lp.solve(
+            &y0x,
+            &y0y,
+            Preconditioning::Symbol,
+            inner,
+            controls.max_iterations,
+        )?;
         counts.products += sol.iterations + 2;
         for k in 0..n {
             qx[k] = bx[k] + sol.x[k];

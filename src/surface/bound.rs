@@ -75,7 +75,10 @@ impl PressureTable {
             if count >= 512 {
                 return Err(Error::not_converged(
                     "pressure table",
-                    format!("interpolation error {:.1e} of the peak on {count} panels", worst / top),
+                    format!(
+                        "interpolation error {:.1e} of the peak on {count} panels",
+                        worst / top
+                    ),
                 ));
             }
             count *= 2;
@@ -106,7 +109,10 @@ impl PressureTable {
             return 0.0;
         }
         let c = c2.sqrt();
-        let (p1, p2) = ((y1 / c).clamp(-1.0, 1.0).asin(), (y2 / c).clamp(-1.0, 1.0).asin());
+        let (p1, p2) = (
+            (y1 / c).clamp(-1.0, 1.0).asin(),
+            (y2 / c).clamp(-1.0, 1.0).asin(),
+        );
         if p2 <= p1 {
             return 0.0;
         }
@@ -126,7 +132,15 @@ impl PressureTable {
     /// the average of $\hat p$ over the square of side `h` centred at $(x, y)$ (units of $a$).
     pub fn cell_average(&self, x: f64, y: f64, h: f64) -> f64 {
         let (x1, x2, y1, y2) = (x - 0.5 * h, x + 0.5 * h, y - 0.5 * h, y + 0.5 * h);
-        let near = |v: f64, lo: f64, hi: f64| if v < lo { lo } else if v > hi { hi } else { v };
+        let near = |v: f64, lo: f64, hi: f64| {
+            if v < lo {
+                lo
+            } else if v > hi {
+                hi
+            } else {
+                v
+            }
+        };
         // nearest point of the cell to the centre, and farthest corner
         let (nx, ny) = (near(0.0, x1, x2), near(0.0, y1, y2));
         if nx * nx + ny * ny >= 1.0 {

@@ -106,7 +106,8 @@ pub fn surface_coefficients(
     let mut peak_location = 0.0;
     let mut cell_radius = Vec::new();
     for &n in &CELLS {
-        let (out, fields) = problem.solve_level(n, half_width, &request, &controls, &mut planner)?;
+        let (out, fields) =
+            problem.solve_level(n, half_width, &request, &controls, &mut planner)?;
         let p = &fields.normal.pressure;
         let k = (0..p.len())
             .max_by(|&i, &j| p[i].total_cmp(&p[j]))
@@ -118,7 +119,8 @@ pub fn surface_coefficients(
         levels.push(out);
     }
     let h: Vec<f64> = levels.iter().map(|l| l.h_over_a).collect();
-    let series = |get: &dyn Fn(&LevelOutputs) -> f64| -> Vec<f64> { levels.iter().map(get).collect() };
+    let series =
+        |get: &dyn Fn(&LevelOutputs) -> f64| -> Vec<f64> { levels.iter().map(get).collect() };
     let h_fine = h[h.len() - 1];
     let approach = series(&|l| l.approach);
     let peak = series(&|l| l.peak_pressure);
@@ -138,9 +140,11 @@ pub fn surface_coefficients(
             .iter()
             .zip(&cell_radius)
             .map(|(l, &ac)| {
-                l.compliance.map(|c| c * ac / l.contact_radius).ok_or_else(|| {
-                    Error::not_converged("full-stick compliance", "a grid returned none")
-                })
+                l.compliance
+                    .map(|c| c * ac / l.contact_radius)
+                    .ok_or_else(|| {
+                        Error::not_converged("full-stick compliance", "a grid returned none")
+                    })
             })
             .collect::<Result<_>>()?;
         let e = fit_extrapolate(&h, &v, 1.0, 3, 1e-9 * v[v.len() - 1].abs())?;
@@ -152,7 +156,12 @@ pub fn surface_coefficients(
     } else {
         None
     };
-    for (name, v) in [("C1", c1), ("C2", c2), ("C3", c3), ("error estimate", error_estimate)] {
+    for (name, v) in [
+        ("C1", c1),
+        ("C2", c2),
+        ("C3", c3),
+        ("error estimate", error_estimate),
+    ] {
         if !v.is_finite() {
             return Err(Error::not_converged(
                 "surface coefficients",

@@ -86,7 +86,9 @@ pub struct SlipGrids {
 
 impl std::fmt::Debug for SlipGrids {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("SlipGrids").field("pair", &self.pair).finish()
+        f.debug_struct("SlipGrids")
+            .field("pair", &self.pair)
+            .finish()
     }
 }
 
@@ -176,7 +178,9 @@ impl SlipGrids {
             &bound,
             (px, 0.0),
             &TractionState::rest(grid.len()),
-            start.as_ref().map(|(x, y, d)| (x.as_slice(), y.as_slice(), *d)),
+            start
+                .as_ref()
+                .map(|(x, y, d)| (x.as_slice(), y.as_slice(), *d)),
             &self.controls,
         )?;
         let kkt = kkt_report(&sl, &bound, (0.0, 0.0));
@@ -210,7 +214,9 @@ impl SlipGrids {
             stick_ratio: (e.x * e.y).sqrt(),
             stick_aspect: e.x / e.y,
             delta_mu1_a_over_px: 0.5 * sl.shift.0 / px,
-            center_symmetric_shear: -0.5 * (sl.traction_x[centre[0]] + sl.traction_x[centre[1]]) * pi
+            center_symmetric_shear: -0.5
+                * (sl.traction_x[centre[0]] + sl.traction_x[centre[1]])
+                * pi
                 / px,
             counts,
             kkt,
@@ -311,7 +317,11 @@ impl Refinement {
             ));
         }
         if !(3..=8).contains(&self.min_levels) {
-            return Err(Error::invalid("min_levels", self.min_levels, "3 to 8 grids"));
+            return Err(Error::invalid(
+                "min_levels",
+                self.min_levels,
+                "3 to 8 grids",
+            ));
         }
         Ok(())
     }
@@ -406,7 +416,11 @@ impl SlipGrids {
     /// the exact micro-slip at load ratio `ratio` on grids refined until every output's
     /// estimate is below the target: the Newton solve of each grid starts from the previous
     /// grid's traction. Returns the result and the finest grid's fields.
-    pub fn refine(&mut self, ratio: f64, refinement: &Refinement) -> Result<(ExactSlip, SlipField)> {
+    pub fn refine(
+        &mut self,
+        ratio: f64,
+        refinement: &Refinement,
+    ) -> Result<(ExactSlip, SlipField)> {
         refinement.check()?;
         if !(ratio.is_finite() && ratio > 0.0 && ratio < 1.0) {
             return Err(Error::invalid(

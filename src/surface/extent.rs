@@ -71,7 +71,11 @@ fn polynomial_fit(points: &[(f64, f64)], degree: usize) -> Option<Vec<f64>> {
 /// last positive sample.
 fn projection_zero(projection: &[f64], h: f64, offset: f64) -> Option<f64> {
     // the end of the run of positive samples from the centre
-    let last = projection.iter().position(|&v| v <= 0.0).unwrap_or(projection.len()).checked_sub(1)?;
+    let last = projection
+        .iter()
+        .position(|&v| v <= 0.0)
+        .unwrap_or(projection.len())
+        .checked_sub(1)?;
     // the band: up to twelve columns, the outermost skipped when there are enough
     let skip = usize::from(last >= 6);
     let top = last - skip;
@@ -85,7 +89,11 @@ fn projection_zero(projection: &[f64], h: f64, offset: f64) -> Option<f64> {
     // the linear zero through the last two samples: the fallback
     let linear = || {
         let (x1, v1) = (last as f64, projection[last]);
-        let v0 = if last > 0 { projection[last - 1] } else { 2.0 * v1 };
+        let v0 = if last > 0 {
+            projection[last - 1]
+        } else {
+            2.0 * v1
+        };
         let slope = (v0 - v1).max(f64::MIN_POSITIVE);
         (x1 + offset + (v1 / slope).min(3.0)) * h
     };
@@ -146,7 +154,10 @@ pub fn extents(values: &[f64], nx: usize, ny: usize, h: f64) -> Option<Extents> 
             ((0..=c).map(|k| 0.5 * (f(c + k) + f(c - k))).collect(), 0.0)
         } else {
             let c = n / 2;
-            ((0..c).map(|k| 0.5 * (f(c + k) + f(c - 1 - k))).collect(), 0.5)
+            (
+                (0..c).map(|k| 0.5 * (f(c + k) + f(c - 1 - k))).collect(),
+                0.5,
+            )
         }
     };
     let (px, ox) = half(nx, &col);

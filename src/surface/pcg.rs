@@ -57,7 +57,9 @@ impl Roles {
                     y[k] = 0.0;
                 }
                 Role::Stick => {}
-                Role::Slip { tangent: (tx, ty), .. } => {
+                Role::Slip {
+                    tangent: (tx, ty), ..
+                } => {
                     let s = tx * x[k] + ty * y[k];
                     x[k] = s * tx;
                     y[k] = s * ty;
@@ -75,7 +77,9 @@ impl Roles {
                     x[k] += w * l.0;
                     y[k] += w * l.1;
                 }
-                Role::Slip { tangent: (tx, ty), .. } => {
+                Role::Slip {
+                    tangent: (tx, ty), ..
+                } => {
                     let s = w * (tx * l.0 + ty * l.1);
                     x[k] += s * tx;
                     y[k] += s * ty;
@@ -94,7 +98,9 @@ impl Roles {
                     m[0] += 1.0;
                     m[2] += 1.0;
                 }
-                Role::Slip { tangent: (tx, ty), .. } => {
+                Role::Slip {
+                    tangent: (tx, ty), ..
+                } => {
                     m[0] += tx * tx;
                     m[1] += tx * ty;
                     m[2] += ty * ty;
@@ -116,10 +122,17 @@ fn solve2(m: [f64; 3], r: (f64, f64)) -> (f64, f64) {
     let det = m[0] * m[2] - m[1] * m[1];
     let trace = (m[0] + m[2]).max(f64::MIN_POSITIVE);
     if det.abs() > 1e-13 * trace * trace {
-        return ((m[2] * r.0 - m[1] * r.1) / det, (m[0] * r.1 - m[1] * r.0) / det);
+        return (
+            (m[2] * r.0 - m[1] * r.1) / det,
+            (m[0] * r.1 - m[1] * r.0) / det,
+        );
     }
     // rank one: m = trace u u^T
-    let (ux, uy) = if m[0] >= m[2] { (m[0], m[1]) } else { (m[1], m[2]) };
+    let (ux, uy) = if m[0] >= m[2] {
+        (m[0], m[1])
+    } else {
+        (m[1], m[2])
+    };
     let norm = ux.hypot(uy).max(f64::MIN_POSITIVE);
     let (ux, uy) = (ux / norm, uy / norm);
     let s = (ux * r.0 + uy * r.1) / trace;

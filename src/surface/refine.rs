@@ -107,7 +107,13 @@ fn line_fit(h: &[f64], v: &[f64], order: f64) -> (f64, f64) {
 /// residual (the noise, which a two-point extrapolation would amplify), and `floor`. With two
 /// grids only, the value is the two-grid Richardson value and the estimate its change from the
 /// finest grid's value.
-pub fn fit_extrapolate(h: &[f64], values: &[f64], order: f64, window: usize, floor: f64) -> Result<Extrapolated> {
+pub fn fit_extrapolate(
+    h: &[f64],
+    values: &[f64],
+    order: f64,
+    window: usize,
+    floor: f64,
+) -> Result<Extrapolated> {
     let m = h.len();
     if m < 2 || values.len() != m {
         return Err(Error::invalid(

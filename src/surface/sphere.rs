@@ -279,7 +279,9 @@ impl SphereContact {
             let e = extents(&deficit, cells, cells, grid.h).ok_or_else(|| {
                 Error::not_converged(
                     "stick zone",
-                    format!("no stick zone to measure on {cells} cells (stick cells {stick_cells})"),
+                    format!(
+                        "no stick zone to measure on {cells} cells (stick cells {stick_cells})"
+                    ),
                 )
             })?;
             let (stick_radius, aspect) = ((e.x * e.y).sqrt(), e.x / e.y);

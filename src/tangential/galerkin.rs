@@ -54,13 +54,13 @@ use faer::Mat;
 
 use super::kernels::TangentialKernels;
 use super::solve::{rounding_floor, start_resolution, TangentialSolution};
+use crate::accuracy::Accuracy;
 use crate::error::{Error, Result};
 use crate::fredholm::adaptive::refine;
 use crate::fredholm::chebyshev::{
     fejer_half, half_angles, quadrature_sizes, volterra_coefficients,
 };
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
-use crate::accuracy::Accuracy;
 use crate::kernels::PairCompliance;
 use crate::materials::check_non_negative;
 use crate::normal::solve::{N_MAX, N_START};

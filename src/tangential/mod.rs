@@ -35,8 +35,8 @@ mod stresses;
 mod traction;
 
 pub use galerkin::solve_tangential_galerkin;
-pub use kernels::TangentialKernels;
-pub use solve::{rounding_floor, solve_tangential, TangentialSolution};
 pub(crate) use galerkin::solve_tangential_galerkin_with;
+pub use kernels::TangentialKernels;
 pub(crate) use solve::solve_tangential_with;
+pub use solve::{rounding_floor, solve_tangential, TangentialSolution};
 pub use stresses::{SurfaceShear, TangentialInterfaceStress};

@@ -7,10 +7,10 @@ use faer::Mat;
 
 use super::kernels::TangentialKernels;
 use super::shape::EvenLegendre;
+use crate::accuracy::Accuracy;
 use crate::error::{Error, Result};
 use crate::fredholm::adaptive::refine;
 use crate::fredholm::nystrom::{half_range_rule, solve_system};
-use crate::accuracy::Accuracy;
 use crate::kernels::PairCompliance;
 use crate::materials::check_non_negative;
 use crate::normal::solve::{N_MAX, N_START};

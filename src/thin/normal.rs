@@ -154,7 +154,10 @@ pub(crate) fn solve_level(
             &|y: &[f64]| apply_with(y, parity),
             &|r: &[f64]| precondition_with(r, parity),
             &b,
-            (krylov_tol, (1e-2 * options.tolerance).max(1e-14 * (1.0 + lambda))),
+            (
+                krylov_tol,
+                (1e-2 * options.tolerance).max(1e-14 * (1.0 + lambda)),
+            ),
             options.max_iterations,
         )?;
         iterations += conv.iterations;
@@ -224,14 +227,16 @@ impl NormalLevel {
     pub(crate) fn interpolate(&self, v: &[f64], sigma: f64) -> f64 {
         let m = self.grid.m;
         let k = ((sigma.abs() / self.grid.h) as usize).min(self.grid.half_panels() - 1);
-        self.grid.interpolate(k, &v[k * m..(k + 1) * m], sigma.abs())
+        self.grid
+            .interpolate(k, &v[k * m..(k + 1) * m], sigma.abs())
     }
 
     /// the panel interpolant of $G'$ (held at $2m$ nodes per panel) at $\sigma \in [0, 1]$.
     pub(crate) fn interpolate_fine(&self, sigma: f64) -> f64 {
         let q = self.fine.m;
         let k = ((sigma.abs() / self.fine.h) as usize).min(self.fine.half_panels() - 1);
-        self.fine.interpolate(k, &self.dg[k * q..(k + 1) * q], sigma.abs())
+        self.fine
+            .interpolate(k, &self.dg[k * q..(k + 1) * q], sigma.abs())
     }
 
     /// $\hat p(\rho) = -\frac{1}{2\int G}\int_\rho^1 G'(\tau)(\tau^2-\rho^2)^{-1/2}d\tau$:
@@ -246,7 +251,10 @@ impl NormalLevel {
         let (q, h) = (self.fine.m, self.fine.h);
         let mut sum = 0.0;
         for k in 0..self.fine.half_panels() {
-            let (lo, hi) = (self.fine.half_panel_start(k), self.fine.half_panel_start(k) + h);
+            let (lo, hi) = (
+                self.fine.half_panel_start(k),
+                self.fine.half_panel_start(k) + h,
+            );
             if hi <= rho {
                 continue;
             }

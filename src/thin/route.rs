@@ -96,13 +96,18 @@ pub fn plan(problem: Problem, a_over_h: f64, options: &FastOptions) -> Result<Pl
             ),
         ));
     }
-    let (dense, fast) = (dense_bytes(problem, a_over_h), fast_bytes(problem, a_over_h, options));
+    let (dense, fast) = (
+        dense_bytes(problem, a_over_h),
+        fast_bytes(problem, a_over_h, options),
+    );
     let budget = options.memory_budget;
     let m = options.nodes_per_panel;
     let what = match problem {
         Problem::Normal => "CG",
         Problem::Tangential => "GMRES",
-        Problem::Slip => "GMRES on the stick circle (panels aligned with it) bordered by the edge conditions",
+        Problem::Slip => {
+            "GMRES on the stick circle (panels aligned with it) bordered by the edge conditions"
+        }
     };
     let route = if dense <= budget && (a_over_h < FAST_FROM || fast > budget) {
         Route::Dense
@@ -213,7 +218,11 @@ pub fn normal_coefficients(
                 nodes: s.nodes,
             };
             let mut plan = dense_plan(p);
-            plan.name = format!("{} (the fast route's wide transform failed: {})", plan.name, short(&e));
+            plan.name = format!(
+                "{} (the fast route's wide transform failed: {})",
+                plan.name,
+                short(&e)
+            );
             return Ok((c, plan));
         }
         Err(e) => return Err(e),
@@ -266,7 +275,12 @@ pub fn tangential_compliance(
     let x_max = 2.0 * a_over_h;
     let wide = cache
         .wide(pair, Response::Longitudinal, accuracy.beta_rule, x_max)
-        .and_then(|fl| Ok((fl, cache.wide(pair, Response::Transverse, accuracy.beta_rule, x_max)?)));
+        .and_then(|fl| {
+            Ok((
+                fl,
+                cache.wide(pair, Response::Transverse, accuracy.beta_rule, x_max)?,
+            ))
+        });
     let (fl, ft) = match wide {
         Ok(w) => w,
         Err(e) if p.dense_bytes <= accuracy.memory_budget => {
@@ -277,7 +291,11 @@ pub fn tangential_compliance(
                 nodes: s.nodes,
             };
             let mut plan = dense_plan(p);
-            plan.name = format!("{} (the fast route's wide transform failed: {})", plan.name, short(&e));
+            plan.name = format!(
+                "{} (the fast route's wide transform failed: {})",
+                plan.name,
+                short(&e)
+            );
             return Ok((t, plan));
         }
         Err(e) => return Err(e),

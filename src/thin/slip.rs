@@ -422,7 +422,9 @@ impl FastSlipProblem {
             tolerance,
             crate::slip::rounding_floor(lambda, gamma),
             |k| self.level(gamma, approximation, k, tolerance),
-            |a: &mut Level, b: &mut Level| Ok(fast_output_change(a.outputs, b.outputs, approximation)),
+            |a: &mut Level, b: &mut Level| {
+                Ok(fast_output_change(a.outputs, b.outputs, approximation))
+            },
         )?;
         let l = acc.level;
         let estimate = acc.estimate;

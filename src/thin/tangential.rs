@@ -63,7 +63,8 @@ pub struct FastTangential {
 /// basis and the convolution tables.
 pub(crate) fn level_bytes(half_panels: usize, m: usize) -> usize {
     let p = 2 * half_panels;
-    9 * BlockToeplitz::symbol_bytes(p, m, m) + (RESTART + 12) * 2 * half_panels * m * 8
+    9 * BlockToeplitz::symbol_bytes(p, m, m)
+        + (RESTART + 12) * 2 * half_panels * m * 8
         + p * m * m * 8
 }
 
@@ -278,7 +279,9 @@ impl TangentialOperator {
         let x_yhat = conv(-1.0, 0.0, c_nu / PI, &|x| k.f1_lmt(x));
         let yx = conv(1.0, -nu, lp, &|x| k.f_b(x));
         let yx_s = conv(-1.0, 0.0, -1.0 / PI, &|x| k.f1_b(x));
-        let yy = conv(1.0, 4.0 * (1.0 - nu) / (2.0 - nu), c_nu * lp, &|x| k.f_lpt(x));
+        let yy = conv(1.0, 4.0 * (1.0 - nu) / (2.0 - nu), c_nu * lp, &|x| {
+            k.f_lpt(x)
+        });
         let y_yhat_s = conv(1.0, 0.0, -c_nu / (PI * lambda), &|x| k.g_lpt(x));
         // the block-diagonal part (X-X and Y-Y circulants): half the memory of the coupled
         // 2 x 2 circulant
@@ -361,7 +364,9 @@ impl TangentialOperator {
                     .sum();
                 second[i] = e2[i] + e2s[i] / self.sigma[i] + nu * (cum + part) / self.sigma[i];
             }
-            cum += (0..m).map(|b| self.grid.weights[b] * xh[k * m + b]).sum::<f64>();
+            cum += (0..m)
+                .map(|b| self.grid.weights[b] * xh[k * m + b])
+                .sum::<f64>();
         }
         for (i, rx, ry) in &self.direct {
             let d: f64 = rx.iter().zip(xh).map(|(a, b)| a * b).sum::<f64>()
@@ -384,7 +389,10 @@ impl TangentialOperator {
 
     /// the block-diagonal circulant preconditioner.
     pub(crate) fn precondition(&self, rx: &[f64], ry: &[f64]) -> (Vec<f64>, Vec<f64>) {
-        (self.pre_x.apply_half(rx, 1.0), self.pre_y.apply_half(ry, 1.0))
+        (
+            self.pre_x.apply_half(rx, 1.0),
+            self.pre_y.apply_half(ry, 1.0),
+        )
     }
 }
 
@@ -431,7 +439,10 @@ fn solve_level(
         &apply,
         &precondition,
         &b,
-        (krylov_tol, (1e-2 * options.tolerance).max(1e-14 * (1.0 + lambda))),
+        (
+            krylov_tol,
+            (1e-2 * options.tolerance).max(1e-14 * (1.0 + lambda)),
+        ),
         RESTART,
         options.max_iterations,
     )?;

@@ -171,7 +171,9 @@ impl Plans {
     }
 
     fn scratch_len(&self) -> usize {
-        self.forward.get_scratch_len().max(self.inverse.get_scratch_len())
+        self.forward
+            .get_scratch_len()
+            .max(self.inverse.get_scratch_len())
     }
 
     /// the spectra of the even (`parity` $= 1$) or odd ($-1$) extension of the half-range
@@ -606,9 +608,9 @@ impl Circulant {
             }
             let inv = &mut op.symbol[j * hn * n..(j + 1) * hn * n];
             for b in 0..n {
-                col.iter_mut().enumerate().for_each(|(i, c)| {
-                    *c = Complex64::new(if i == b { 1.0 } else { 0.0 }, 0.0)
-                });
+                col.iter_mut()
+                    .enumerate()
+                    .for_each(|(i, c)| *c = Complex64::new(if i == b { 1.0 } else { 0.0 }, 0.0));
                 solve(&blk, &piv, n, &mut col);
                 for a in 0..hn {
                     inv[a * n + b] = col[a];
@@ -719,14 +721,18 @@ mod tests {
                         let even = 1.0 / (1.0 + x * x);
                         let k = if kp > 0.0 { even } else { x * even };
                         // a diagonal shift only where the parity allows it (B_0(a, a) = p B_0(a', a'))
-                        (if d == 0 && a == b && outs == ins && kp > 0.0 { 4.0 } else { 0.0 }) + k
+                        (if d == 0 && a == b && outs == ins && kp > 0.0 {
+                            4.0
+                        } else {
+                            0.0
+                        }) + k
                     };
-                    let op = BlockToeplitz::new(p, outs, ins, kp, &plans, |d, a, b| {
-                        e(d as i64, a, b)
-                    });
+                    let op =
+                        BlockToeplitz::new(p, outs, ins, kp, &plans, |d, a, b| e(d as i64, a, b));
                     let hp = p / 2;
-                    let xh: Vec<f64> =
-                        (0..hp * ins).map(|k| ((k * 37 % 11) as f64 - 5.0) / 3.0).collect();
+                    let xh: Vec<f64> = (0..hp * ins)
+                        .map(|k| ((k * 37 % 11) as f64 - 5.0) / 3.0)
+                        .collect();
                     // the full extension: x_{b'}(P-1-J) = s x_b(J)
                     let mut xf = vec![0.0; p * ins];
                     for k in 0..hp {
@@ -763,7 +769,9 @@ mod tests {
         let (p, n) = (6, 4);
         let plans = Plans::new(smooth_length(2 * p));
         let len = plans.len();
-        let op = BlockToeplitz::new(p, n, n, 1.0, &plans, |d, a, b| entry(1.0, d as i64, a, b, n));
+        let op = BlockToeplitz::new(p, n, n, 1.0, &plans, |d, a, b| {
+            entry(1.0, d as i64, a, b, n)
+        });
         let c = op.circulant().unwrap();
         // the periodic operator on the full period: treat the period as L panels
         let period = BlockToeplitz {
@@ -787,7 +795,10 @@ mod tests {
             plans.synthesise(ys, len)
         };
         let back = apply(&inverse, &apply(&period, &x));
-        let err = back.iter().zip(&x).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        let err = back
+            .iter()
+            .zip(&x)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
         assert!(err < 1e-12, "circulant inverse {err:.1e}");
     }
 }

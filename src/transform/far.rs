@@ -69,7 +69,11 @@ struct FarTable {
 }
 
 /// $2^{1/4}, 2^{1/2}, 2^{3/4}$: the inner panel ends of an octave.
-const QUARTERS: [f64; 3] = [1.189_207_115_002_721, std::f64::consts::SQRT_2, 1.681_792_830_507_429];
+const QUARTERS: [f64; 3] = [
+    1.189_207_115_002_721,
+    std::f64::consts::SQRT_2,
+    1.681_792_830_507_429,
+];
 
 /// the ray rule for $x \ge a$: nodes $\beta_k = t_ke^{i\varphi}$ with weights, in
 /// $s = t(a\sin\varphi + 2\cos\varphi)$ on $[0, 46]$ (where the integrand of $x = a$ has decayed
@@ -158,7 +162,10 @@ impl WideTransform {
     /// Chebyshev coefficients held (table and far panels), a measure of the memory.
     pub fn coefficients(&self) -> usize {
         self.near.samples()
-            + self.far.as_ref().map_or(0, |f| 4 * f.value.len() * (FAR_DEGREE + 2))
+            + self
+                .far
+                .as_ref()
+                .map_or(0, |f| 4 * f.value.len() * (FAR_DEGREE + 2))
     }
 
     fn far_panel(&self, x: f64) -> Option<(&FarTable, usize)> {
@@ -170,8 +177,8 @@ impl WideTransform {
                 let octave = ((bits >> 52) & 0x7ff) as i64 - 1023;
                 let mant = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
                 let quarter = QUARTERS.iter().filter(|&&q| mant >= q).count();
-                let k = (octave.max(0) as usize * PANELS_PER_OCTAVE + quarter)
-                    .min(f.value.len() - 1);
+                let k =
+                    (octave.max(0) as usize * PANELS_PER_OCTAVE + quarter).min(f.value.len() - 1);
                 Some((f, k))
             }
             _ => None,
@@ -240,9 +247,7 @@ impl FarTable {
             let angle = PI / 6.0 / f64::from(1u32 << k);
             let d = [x0, 0.75 * x0]
                 .iter()
-                .map(|&x| {
-                    (Ray::new(kernel, x, angle).value(x) - near.value(x)).abs() / scale
-                })
+                .map(|&x| (Ray::new(kernel, x, angle).value(x) - near.value(x)).abs() / scale)
                 .fold(0.0f64, f64::max);
             if !d.is_finite() {
                 tried.push(format!("{:.1} deg: non-finite", angle.to_degrees()));
@@ -266,7 +271,9 @@ impl FarTable {
                 ),
             )
         })?;
-        let panels = ((PANELS_PER_OCTAVE as f64 * (x_max / x0).log2()).ceil().max(1.0)) as usize;
+        let panels = ((PANELS_PER_OCTAVE as f64 * (x_max / x0).log2())
+            .ceil()
+            .max(1.0)) as usize;
         let (mut value, mut derivative, mut first, mut second) =
             (Vec::new(), Vec::new(), Vec::new(), Vec::<ChebSeries>::new());
         let (mut f1_at, mut f2_at) = (near.first_integral(x0), near.second_integral(x0));
@@ -335,7 +342,7 @@ fn panel_end(k: usize) -> f64 {
 /// $\max(1, |F(0)|)$ (the interpolation error estimate), or 0 without far panels.
 pub fn far_tail(t: &WideTransform) -> f64 {
     let scale = t.near.value(0.0).abs().max(1.0);
-    t.far
-        .as_ref()
-        .map_or(0.0, |f| f.value.iter().fold(0.0f64, |m, s| m.max(s.tail())) / scale)
+    t.far.as_ref().map_or(0.0, |f| {
+        f.value.iter().fold(0.0f64, |m, s| m.max(s.tail())) / scale
+    })
 }

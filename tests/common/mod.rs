@@ -55,7 +55,9 @@ pub fn richardson(lams: [f64; 3], y: [f64; 3]) -> (f64, f64, f64) {
     };
     let e1: f64 = (0..3).map(|k| y[k] * l(k, 0.0)).sum();
     let h = 1e-6;
-    let e2: f64 = (0..3).map(|k| y[k] * (l(k, h) - l(k, -h)) / (2.0 * h)).sum();
+    let e2: f64 = (0..3)
+        .map(|k| y[k] * (l(k, h) - l(k, -h)) / (2.0 * h))
+        .sum();
     let lin = y[2] - (y[2] - y[1]) / (x[2] - x[1]) * x[2];
     (e1, e2, lin)
 }

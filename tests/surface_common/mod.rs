@@ -2,13 +2,13 @@
 //! from the Nystrom $C_2$ so that $a = 1$ with $R = 1$, $\mu_1 = 1$), and refined outputs.
 #![allow(dead_code)]
 
-use coated_contact::Accuracy;
 use coated_contact::materials::CoatedHalfSpace;
 use coated_contact::normal::solve_normal;
 use coated_contact::surface::normal::IterationControls;
 use coated_contact::surface::refine::{extrapolate, finest_with_scatter, Extrapolated};
 use coated_contact::surface::sphere::{LevelOutputs, Request, SphereContact};
 use coated_contact::surface::{FftPlanner, SurfaceBody, SurfacePair};
+use coated_contact::Accuracy;
 
 /// the identical coated pair of `materials` with $H = 1/\lambda$, loaded so that the Nystrom
 /// contact radius is 1 ($R = 1$, $\mu_1 = 1$); returns the problem and the Nystrom solution's

@@ -8,10 +8,10 @@ use super::parse;
 use crate::error::{Error, Result};
 use crate::materials::CoatedHalfSpace;
 use crate::normal::Method;
-use crate::thin::route::{NormalCoefficients, TangentialCompliance};
 use crate::slip::{Approximation, LoadState, SlipProblem};
 use crate::surface::coefficients::surface_coefficients;
 use crate::surface::exact::{Refinement, SlipGrids};
+use crate::thin::route::{NormalCoefficients, TangentialCompliance};
 use crate::{Accuracy, Solver};
 
 /// the micro-slip approximations of `--approx`.
@@ -481,7 +481,9 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
                 text.push_str(&format!("  delta/f = {d:.10}\n"));
             }
             if let Some(g) = r.grid {
-                text.push_str(&format!("  grid: {g} cells across the contact diameter (finest)\n"));
+                text.push_str(&format!(
+                    "  grid: {g} cells across the contact diameter (finest)\n"
+                ));
             }
             text.push_str(&format!(
                 "  relative error estimate {:.1e}; {}\n",

@@ -86,7 +86,12 @@ mod tests {
         assert!(tolerance("1e-14").is_err() && tolerance("1e-2").is_ok());
         assert!(unit_open("1").is_err() && unit_open("0.5").is_ok());
         for bad in ["0", "1", "-0.2", "1.5", "nan", "inf"] {
-            assert!(load_ratio(bad).unwrap_err().contains("strictly between 0 and 1"), "{bad}");
+            assert!(
+                load_ratio(bad)
+                    .unwrap_err()
+                    .contains("strictly between 0 and 1"),
+                "{bad}"
+            );
         }
         assert_eq!(load_ratio("0.25"), Ok(0.25));
         assert!(positive("0").is_err() && positive("1e-300").is_ok());

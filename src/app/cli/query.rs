@@ -46,18 +46,29 @@ pub fn check_unit_open(field: &str, v: f64) -> Result<f64> {
     if v > 0.0 && v < 1.0 {
         Ok(v)
     } else {
-        Err(Error::invalid(field, v, "a number strictly between 0 and 1"))
+        Err(Error::invalid(
+            field,
+            v,
+            "a number strictly between 0 and 1",
+        ))
     }
 }
 
 /// the solver of a query at target `tolerance` (checked).
 pub fn solver(tolerance: f64) -> Result<Solver> {
-    Ok(Solver::new(Accuracy::with_tolerance(check_tolerance(tolerance)?)))
+    Ok(Solver::new(Accuracy::with_tolerance(check_tolerance(
+        tolerance,
+    )?)))
 }
 
 /// the `normal` member: $C_1, C_2, C_3$ of two identical spheres of `m` at $a/H$ by
 /// `method` (Nystrom by the route the size calls for: dense, or the fast thin-coating solver).
-pub fn normal(solver: &Solver, m: &CoatedHalfSpace, a_over_h: f64, method: Method) -> Result<NormalJson> {
+pub fn normal(
+    solver: &Solver,
+    m: &CoatedHalfSpace,
+    a_over_h: f64,
+    method: Method,
+) -> Result<NormalJson> {
     check_a_over_h(a_over_h)?;
     let j = match method {
         Method::Nystrom => {
@@ -135,7 +146,11 @@ pub fn slip(
     tolerance: f64,
 ) -> Result<SlipJson> {
     check_unit_open("stick_ratio", stick_ratio)?;
-    slip_of(&slip_problem(m, a_over_h, tolerance)?, stick_ratio, approximation)
+    slip_of(
+        &slip_problem(m, a_over_h, tolerance)?,
+        stick_ratio,
+        approximation,
+    )
 }
 
 /// the micro-slip problem of `m` at $a/H$ behind [`slip`] (its normal solution and kernels),
@@ -148,13 +163,24 @@ pub fn slip_problem(m: &CoatedHalfSpace, a_over_h: f64, tolerance: f64) -> Resul
 
 /// [`slip`] on a prepared problem (one normal solve shared by several stick ratios; the
 /// same numbers as a fresh one).
-pub fn slip_of(problem: &SlipProblem, stick_ratio: f64, approximation: Approximation) -> Result<SlipJson> {
+pub fn slip_of(
+    problem: &SlipProblem,
+    stick_ratio: f64,
+    approximation: Approximation,
+) -> Result<SlipJson> {
     check_unit_open("stick_ratio", stick_ratio)?;
     let r = problem.solve(stick_ratio, approximation)?;
-    for v in [r.px_over_f_pz, r.delta_mu1_a_over_px, r.center_symmetric_shear] {
+    for v in [
+        r.px_over_f_pz,
+        r.delta_mu1_a_over_px,
+        r.center_symmetric_shear,
+    ] {
         finite_check("micro-slip output", v)?;
     }
-    Ok(super::coefficients::slip_json(&r, problem.plan().name.clone()))
+    Ok(super::coefficients::slip_json(
+        &r,
+        problem.plan().name.clone(),
+    ))
 }
 
 /// the `fretting` member: the cycle between $\pm Q^*$, `cycle_amplitude` $= Q^*/(fP_z)$.
@@ -170,6 +196,12 @@ pub fn fretting(
     let args = FrettingArgs {
         cycle_amplitude: Some(cycle_amplitude),
     };
-    super::fretting::fretting(&args, m, a_over_h, approximation, check_tolerance(tolerance)?)?
-        .ok_or_else(|| Error::invalid("cycle_amplitude", cycle_amplitude, "a number in (0, 1)"))
+    super::fretting::fretting(
+        &args,
+        m,
+        a_over_h,
+        approximation,
+        check_tolerance(tolerance)?,
+    )?
+    .ok_or_else(|| Error::invalid("cycle_amplitude", cycle_amplitude, "a number in (0, 1)"))
 }

@@ -105,7 +105,10 @@ pub fn indent(args: &IndentArgs) -> Result<String> {
             p.a_over_h.map_or("-".into(), |x| format!("{x:.4}"))
         ));
     }
-    s.push_str(&format!("largest relative error estimate {:.1e}\n", r.error_estimate));
+    s.push_str(&format!(
+        "largest relative error estimate {:.1e}\n",
+        r.error_estimate
+    ));
     for f in &r.files {
         s.push_str(&format!("wrote {f}\n"));
     }

@@ -33,8 +33,8 @@ use crate::fields::{
     indicators, Extremum, IndicatorOptions, Indicators, INDICATORS_FROM, INDICATORS_UP_TO,
 };
 use crate::materials::CoatedHalfSpace;
-use crate::slip::{Approximation, LoadState, SlipProblem};
 use crate::normal::Method;
+use crate::slip::{Approximation, LoadState, SlipProblem};
 use crate::{Accuracy, Solver};
 
 /// the options of `coefficients` that ask for the stresses inside.
@@ -199,16 +199,18 @@ pub(super) fn subsurface(
     // a load ratio is turned into its stick ratio by the approximation's own load control
     let stick_ratio = match (args.stick_ratio, args.load_ratio) {
         (Some(c), _) => Some(c),
-        (None, Some(q)) => match SlipProblem::new(*materials, lam, &o)?.stick_ratio_for_load(q, approx)? {
-            LoadState::PartialSlip(r) => Some(r.stick_ratio),
-            LoadState::GrossSliding => {
-                return Err(Error::invalid(
-                    "--load-ratio",
-                    q,
-                    "P_x/(f P_z) strictly between 0 and 1 (1 is gross sliding)",
-                ))
+        (None, Some(q)) => {
+            match SlipProblem::new(*materials, lam, &o)?.stick_ratio_for_load(q, approx)? {
+                LoadState::PartialSlip(r) => Some(r.stick_ratio),
+                LoadState::GrossSliding => {
+                    return Err(Error::invalid(
+                        "--load-ratio",
+                        q,
+                        "P_x/(f P_z) strictly between 0 and 1 (1 is gross sliding)",
+                    ))
+                }
             }
-        },
+        }
         (None, None) => None,
     };
     let (traction, load_case, px_over_pz, f) = match stick_ratio {
@@ -217,7 +219,10 @@ pub(super) fn subsurface(
             let problem = SlipProblem::new(*materials, lam, &o)?;
             let sol = problem.solve(c, approx)?;
             let t = problem.load_case_traction(c, approx, f)?;
-            let name = format!("normal + micro-slip ({}, c/a = {c})", sol.approximation.name());
+            let name = format!(
+                "normal + micro-slip ({}, c/a = {c})",
+                sol.approximation.name()
+            );
             (t, name, f * sol.px_over_f_pz, Some(f))
         }
         None => {
@@ -227,7 +232,12 @@ pub(super) fn subsurface(
             };
             let normal = solver.normal(*materials, lam, method)?.traction();
             match friction {
-                Some(f) => (normal.with_sliding(f)?, "normal + sliding".to_string(), f, Some(f)),
+                Some(f) => (
+                    normal.with_sliding(f)?,
+                    "normal + sliding".to_string(),
+                    f,
+                    Some(f),
+                ),
                 None => (normal, "normal".to_string(), 0.0, None),
             }
         }
@@ -294,7 +304,8 @@ impl SubsurfaceJson {
              tension positive, positions over a\n  {:<28} {:>14} {:>10} {:>10} {:>10}\n",
             self.load_case,
             self.px_over_pz,
-            self.friction.map_or(String::new(), |f| format!(", f = {f}")),
+            self.friction
+                .map_or(String::new(), |f| format!(", f = {f}")),
             "",
             "value",
             "x/a",
@@ -302,11 +313,27 @@ impl SubsurfaceJson {
             "z/a"
         );
         let c = &self.coating;
-        s.push_str(&row("coating: max von Mises", c.max_von_mises, &c.max_von_mises_at));
-        s.push_str(&row("coating: max tension", c.max_tension, &c.max_tension_at));
+        s.push_str(&row(
+            "coating: max von Mises",
+            c.max_von_mises,
+            &c.max_von_mises_at,
+        ));
+        s.push_str(&row(
+            "coating: max tension",
+            c.max_tension,
+            &c.max_tension_at,
+        ));
         if let Some(b) = &self.substrate {
-            s.push_str(&row("substrate: max von Mises", b.max_von_mises, &b.max_von_mises_at));
-            s.push_str(&row("substrate: max tension", b.max_tension, &b.max_tension_at));
+            s.push_str(&row(
+                "substrate: max von Mises",
+                b.max_von_mises,
+                &b.max_von_mises_at,
+            ));
+            s.push_str(&row(
+                "substrate: max tension",
+                b.max_tension,
+                &b.max_tension_at,
+            ));
         }
         if let Some(i) = &self.interface {
             s.push_str(&row("interface: max shear", i.max_shear, &i.max_shear_at));

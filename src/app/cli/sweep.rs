@@ -63,7 +63,10 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
         .unwrap_or("sweep")
         .to_string();
     let dir = match &args.out {
-        Some(p) => p.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new(".")),
+        Some(p) => p
+            .parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(Path::new(".")),
         None => Path::new("."),
     };
     let table = run(&sweep, args.threads, dir, &stem)?;
@@ -72,7 +75,10 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     let mut said = Vec::new();
     if let Some(out) = &args.out {
         write_atomic(out, csv.as_bytes())?;
-        said.push(format!("wrote {} ({n} designs, {failed} failed)", out.display()));
+        said.push(format!(
+            "wrote {} ({n} designs, {failed} failed)",
+            out.display()
+        ));
     } else {
         eprintln!("sweep: {n} designs, {failed} failed");
     }

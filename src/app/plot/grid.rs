@@ -8,7 +8,9 @@ use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{heat_colour, io_error, tick_label, write_atomic, DrawResult, Log10Axis, Scale, CHART_SIZE};
+use super::{
+    heat_colour, io_error, tick_label, write_atomic, DrawResult, Log10Axis, Scale, CHART_SIZE,
+};
 use crate::error::{Error, Result};
 
 /// the colour of a cell without a value (a design that failed).
@@ -66,7 +68,8 @@ impl GridMap<'_> {
     fn check(&self) -> Result<()> {
         let ok_axis = |v: &[f64], s: Scale| {
             !v.is_empty()
-                && v.iter().all(|x| x.is_finite() && (s == Scale::Linear || *x > 0.0))
+                && v.iter()
+                    .all(|x| x.is_finite() && (s == Scale::Linear || *x > 0.0))
         };
         if !ok_axis(&self.xs, self.x_scale) || !ok_axis(&self.ys, self.y_scale) {
             return Err(Error::invalid(
@@ -75,8 +78,14 @@ impl GridMap<'_> {
                 "finite values on both axes (positive on a log axis)",
             ));
         }
-        if self.values.len() != self.ys.len() || self.values.iter().any(|r| r.len() != self.xs.len()) {
-            return Err(Error::invalid("map values", "a ragged grid", "one value per grid point"));
+        if self.values.len() != self.ys.len()
+            || self.values.iter().any(|r| r.len() != self.xs.len())
+        {
+            return Err(Error::invalid(
+                "map values",
+                "a ragged grid",
+                "one value per grid point",
+            ));
         }
         Ok(())
     }
@@ -95,7 +104,12 @@ impl GridMap<'_> {
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
-        let finite = self.values.iter().flatten().flatten().filter(|v| v.is_finite());
+        let finite = self
+            .values
+            .iter()
+            .flatten()
+            .flatten()
+            .filter(|v| v.is_finite());
         let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
             (a.min(v), b.max(v))
         });
@@ -177,7 +191,10 @@ impl GridMap<'_> {
                     Some(v) if v.is_finite() => heat_colour((v - lo) / (hi - lo)),
                     _ => NO_VALUE,
                 };
-                cells.push(Rectangle::new([(ex[ii], ey[jj]), (ex[ii + 1], ey[jj + 1])], c.filled()));
+                cells.push(Rectangle::new(
+                    [(ex[ii], ey[jj]), (ex[ii + 1], ey[jj + 1])],
+                    c.filled(),
+                ));
             }
         }
         chart.draw_series(cells)?;
@@ -229,12 +246,24 @@ mod tests {
 
     #[test]
     fn edges_lie_midway_and_the_map_is_written() {
-        assert_eq!(edges(&[1.0, 2.0, 4.0], Scale::Linear), vec![0.5, 1.5, 3.0, 5.0]);
+        assert_eq!(
+            edges(&[1.0, 2.0, 4.0], Scale::Linear),
+            vec![0.5, 1.5, 3.0, 5.0]
+        );
         let e = edges(&[1.0, 10.0, 100.0], Scale::Log10);
-        let want = [10f64.powf(-0.5), 10f64.powf(0.5), 10f64.powf(1.5), 10f64.powf(2.5)];
-        assert!(e.iter().zip(want).all(|(a, b)| (a / b - 1.0).abs() < 1e-14), "{e:?}");
+        let want = [
+            10f64.powf(-0.5),
+            10f64.powf(0.5),
+            10f64.powf(1.5),
+            10f64.powf(2.5),
+        ];
+        assert!(
+            e.iter().zip(want).all(|(a, b)| (a / b - 1.0).abs() < 1e-14),
+            "{e:?}"
+        );
         assert_eq!(edges(&[3.0], Scale::Linear), vec![2.5, 3.5]);
-        let path = std::env::temp_dir().join(format!("coated-contact-grid-{}.svg", std::process::id()));
+        let path =
+            std::env::temp_dir().join(format!("coated-contact-grid-{}.svg", std::process::id()));
         let map = GridMap {
             title: "z over x and y",
             x_label: "x",
@@ -243,7 +272,11 @@ mod tests {
             y_scale: Scale::Linear,
             xs: vec![10.0, 1.0],
             ys: vec![0.0, 1.0, 2.0],
-            values: vec![vec![Some(1.0), None], vec![Some(2.0), Some(3.0)], vec![Some(f64::NAN), Some(0.0)]],
+            values: vec![
+                vec![Some(1.0), None],
+                vec![Some(2.0), Some(3.0)],
+                vec![Some(f64::NAN), Some(0.0)],
+            ],
         };
         map.write_svg(&path).unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
@@ -251,7 +284,10 @@ mod tests {
         // one grey cell for the None, one for the NaN
         assert_eq!(text.matches("#BEBEBE").count(), 2, "grey cells");
         std::fs::remove_file(&path).ok();
-        let bad = GridMap { xs: vec![-1.0, 1.0], ..map };
+        let bad = GridMap {
+            xs: vec![-1.0, 1.0],
+            ..map
+        };
         assert!(bad.write_svg(&path).is_err());
     }
 }

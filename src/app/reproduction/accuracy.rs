@@ -1,8 +1,8 @@
 //! the cost study: error against time for both discretisations.
 
-use crate::Accuracy;
 use super::*;
 use crate::error::Error;
+use crate::Accuracy;
 
 /// the cases of the cost study: (label, materials, a/H).
 pub fn accuracy_cases() -> Vec<(String, CoatedHalfSpace, f64)> {
@@ -69,14 +69,8 @@ pub fn measure_costs() -> Result<(Vec<CostPoint>, Vec<String>)> {
                     // a cold solve: the transform is built inside the timing
                     let cache = crate::transform::TransformCache::new();
                     let t = std::time::Instant::now();
-                    match coefficients_at_resolution(
-                        &cache,
-                        m,
-                        lam,
-                        n,
-                        method,
-                        BetaRule::default(),
-                    ) {
+                    match coefficients_at_resolution(&cache, m, lam, n, method, BetaRule::default())
+                    {
                         Ok(v) => c = v,
                         Err(_) => c = [f64::NAN; 3],
                     }

@@ -169,7 +169,12 @@ fn finding(label: &str, r: &ExactRow) -> String {
         e.stick_aspect,
         r.stiff.stick_ratio,
         r.soft.stick_ratio,
-        verdict(e.stick_ratio, e.estimates[0], r.stiff.stick_ratio, r.soft.stick_ratio),
+        verdict(
+            e.stick_ratio,
+            e.estimates[0],
+            r.stiff.stick_ratio,
+            r.soft.stick_ratio
+        ),
         e.delta_mu1_a_over_px,
         e.estimates[2],
         r.stiff.delta_mu1_a_over_px,
@@ -245,7 +250,16 @@ fn write_map(field: &SlipField, title: &str, svg: &Path, csv: &Path) -> Result<(
         .collect();
     write_csv(
         csv,
-        &["x_over_a", "y_over_a", "f_p", "q_x", "q_y", "stick", "slip_dir_x", "slip_dir_y"],
+        &[
+            "x_over_a",
+            "y_over_a",
+            "f_p",
+            "q_x",
+            "q_y",
+            "stick",
+            "slip_dir_x",
+            "slip_dir_y",
+        ],
         &rows,
     )
 }
@@ -258,9 +272,9 @@ pub fn exact_slip_figures_with(out: &Path, full: bool) -> Result<Vec<String>> {
     let mut rows = Vec::new();
     let mut tables = Vec::new();
     for name in ["table4", "table5", "table6"] {
-        let t = paper
-            .table(name)
-            .ok_or_else(|| crate::Error::invalid("table", name, "a table of reference/paper.json"))?;
+        let t = paper.table(name).ok_or_else(|| {
+            crate::Error::invalid("table", name, "a table of reference/paper.json")
+        })?;
         tables.push((name, table_materials(t)?));
     }
     let mut map_field = None;
@@ -311,22 +325,47 @@ pub fn exact_slip_figures_with(out: &Path, full: bool) -> Result<Vec<String>> {
             sweep.push(r);
         }
         let [a_d, b_d, a_c, b_c] = pts;
-        curves[0].push(Curve { label: format!("A, {label}"), points: a_d, dashed: false });
-        curves[0].push(Curve { label: format!("B, {label}"), points: b_d, dashed: true });
-        curves[1].push(Curve { label: format!("A, {label}"), points: a_c, dashed: false });
-        curves[1].push(Curve { label: format!("B, {label}"), points: b_c, dashed: true });
+        curves[0].push(Curve {
+            label: format!("A, {label}"),
+            points: a_d,
+            dashed: false,
+        });
+        curves[0].push(Curve {
+            label: format!("B, {label}"),
+            points: b_d,
+            dashed: true,
+        });
+        curves[1].push(Curve {
+            label: format!("A, {label}"),
+            points: a_c,
+            dashed: false,
+        });
+        curves[1].push(Curve {
+            label: format!("B, {label}"),
+            points: b_c,
+            dashed: true,
+        });
     }
-    let file = if full { "exact_slip_sweep_full.csv" } else { "exact_slip_sweep.csv" };
+    let file = if full {
+        "exact_slip_sweep_full.csv"
+    } else {
+        "exact_slip_sweep.csv"
+    };
     write_csv(
         &out.join(file),
         &HEADER,
         &sweep.iter().map(row_values).collect::<Vec<_>>(),
     )?;
     let [cd, cc] = curves;
-    let title_d = format!("(approximation - exact)/exact of Delta mu1 a/P_x, P_x/fP_z = {SWEEP_LOAD_RATIO}");
+    let title_d =
+        format!("(approximation - exact)/exact of Delta mu1 a/P_x, P_x/fP_z = {SWEEP_LOAD_RATIO}");
     let title_c = format!("(approximation - exact)/exact of c/a, P_x/fP_z = {SWEEP_LOAD_RATIO}");
     write_panels(
-        &out.join(if full { "exact_slip_full.svg" } else { "exact_slip.svg" }),
+        &out.join(if full {
+            "exact_slip_full.svg"
+        } else {
+            "exact_slip.svg"
+        }),
         &[
             Chart {
                 title: &title_d,

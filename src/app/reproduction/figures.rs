@@ -1,7 +1,7 @@
 //! the figures: SVG and CSV, with the paper's statements about them checked in numbers.
 
-use crate::Accuracy;
 use super::*;
+use crate::Accuracy;
 
 /// the two material pairs of the paper's figures: (label, materials).
 pub fn figure_pairs() -> [(&'static str, CoatedHalfSpace); 2] {
@@ -306,7 +306,9 @@ pub fn figure6(out: &Path) -> Result<Vec<String>> {
         let mut p = [Vec::new(), Vec::new(), Vec::new()];
         // the largest a/H first: its kernel transforms serve every other one (cache)
         for &lam in grid.iter().rev() {
-            let peaks = solver.tangential(m, lam, Method::Nystrom)?.peak_interface_stresses();
+            let peaks = solver
+                .tangential(m, lam, Method::Nystrom)?
+                .peak_interface_stresses();
             for (c, pc) in p.iter_mut().enumerate() {
                 pc.push(peaks[c].1);
             }

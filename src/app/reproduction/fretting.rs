@@ -25,7 +25,9 @@ pub const FRETTING_SWEEP: [f64; 7] = [0.0, 0.5, 1.0, 2.0, 3.0, 5.0, 10.0];
 
 /// the amplitudes of the energy figure: 40 from 0.01 to 0.99 (geometric in $1 - q^*$ above 0.5).
 fn amplitudes() -> Vec<f64> {
-    let mut q: Vec<f64> = (0..20).map(|k| 0.01 * 50f64.powf(k as f64 / 20.0)).collect();
+    let mut q: Vec<f64> = (0..20)
+        .map(|k| 0.01 * 50f64.powf(k as f64 / 20.0))
+        .collect();
     q.extend((0..20).map(|k| 1.0 - 0.5 * 0.02f64.powf(k as f64 / 19.0)));
     q
 }
@@ -39,9 +41,9 @@ fn pairs() -> Result<Vec<(String, String, CoatedHalfSpace)>> {
         ("table5", "soft coating"),
         ("table6", "hard coating"),
     ] {
-        let t = paper
-            .table(name)
-            .ok_or_else(|| crate::Error::invalid("table", name, "a table of reference/paper.json"))?;
+        let t = paper.table(name).ok_or_else(|| {
+            crate::Error::invalid("table", name, "a table of reference/paper.json")
+        })?;
         let m = table_materials(t)?;
         out.push((
             format!("{what} (mu1/mu0 = {}, nu1 = {})", m.mu_ratio, m.nu1),
@@ -120,7 +122,9 @@ pub fn fretting_figures(out: &Path) -> Result<Vec<String>> {
                 if m.mu_ratio > 0.0 {
                     let nu0 = m.nu0;
                     let vs_substrate = same_load_ratio(w, q, &m, c2, 1.0 / m.mu_ratio, nu0);
-                    line.push_str(&format!(", against uncoated substrate spheres {vs_substrate:.4}"));
+                    line.push_str(&format!(
+                        ", against uncoated substrate spheres {vs_substrate:.4}"
+                    ));
                 }
                 line.push(';');
             }
@@ -150,13 +154,26 @@ pub fn fretting_figures(out: &Path) -> Result<Vec<String>> {
         &loop_loads,
         true,
     ));
-    loops.add(String::new(), "unloading_homogeneous_nu0.3".to_string(), down, false);
+    loops.add(
+        String::new(),
+        "unloading_homogeneous_nu0.3".to_string(),
+        down,
+        false,
+    );
     // the homogeneous check: the slip solver's superposition is the closed form
-    let hom = LoadingCurve::new(&solver, CoatedHalfSpace::homogeneous(nu)?, 0.0, Approximation::Soft)?;
+    let hom = LoadingCurve::new(
+        &solver,
+        CoatedHalfSpace::homogeneous(nu)?,
+        0.0,
+        Approximation::Soft,
+    )?;
     let dev = qs
         .iter()
         .map(|&q| {
-            let w = hom.cycle(q).map(|c| c.energy_per_cycle()).unwrap_or(f64::NAN);
+            let w = hom
+                .cycle(q)
+                .map(|c| c.energy_per_cycle())
+                .unwrap_or(f64::NAN);
             (w / md::energy_per_cycle(nu, q) - 1.0).abs()
         })
         .fold(0.0f64, f64::max);
@@ -190,7 +207,11 @@ pub fn fretting_figures(out: &Path) -> Result<Vec<String>> {
         markers: vec![],
     }
     .write_svg(&out.join("fretting_loops.svg"))?;
-    write_columns(&out.join("fretting_loops.csv"), &loops.header, &loops.columns)?;
+    write_columns(
+        &out.join("fretting_loops.csv"),
+        &loops.header,
+        &loops.columns,
+    )?;
     findings.extend(sweep(&solver, out)?);
     Ok(findings)
 }

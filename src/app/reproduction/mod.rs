@@ -206,9 +206,9 @@ pub fn run_all() -> ExitCode {
     let out = args.out_dir();
     let mut ok = true;
     let mut line = |name: &str, r: Result<(usize, usize, usize)>, t: f64| match r {
-        Ok((m, 0, 0)) => {
-            say(&format!("{name:<8} matched ({m} entries)                  {t:7.2} s"))
-        }
+        Ok((m, 0, 0)) => say(&format!(
+            "{name:<8} matched ({m} entries)                  {t:7.2} s"
+        )),
         Ok((m, k, 0)) => say(&format!(
             "{name:<8} {m} matched, {k} flagged discrepancies (REPORT.md)  {t:7.2} s"
         )),
@@ -325,13 +325,19 @@ fn compare_all(out: &Path, committed: &Path) -> bool {
             .filter(|p| !p.ends_with("accuracy_vs_time.csv"))
             .collect(),
         Err(e) => {
-            say(&format!("compare  FAILED: cannot read {}: {e}", out.display()));
+            say(&format!(
+                "compare  FAILED: cannot read {}: {e}",
+                out.display()
+            ));
             return false;
         }
     };
     names.sort();
     for new in names {
-        let name = new.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = new
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
         let old = committed.join(&name);
         match compare_csv(&new, &old) {
             Ok((d, col)) if d <= COMPARE_TOLERANCE => {

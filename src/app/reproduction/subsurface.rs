@@ -24,8 +24,9 @@ use crate::fields::{indicators, maps, IndicatorOptions, Indicators, Quantity, St
 use crate::plot::write_heat_map;
 
 /// the a/H of the design figure (log-spaced, 0.1 to 20).
-pub const SUBSURFACE_SWEEP: [f64; 13] =
-    [0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0, 20.0];
+pub const SUBSURFACE_SWEEP: [f64; 13] = [
+    0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0, 3.0, 5.0, 7.0, 10.0, 20.0,
+];
 
 /// the a/H of the indicator table.
 pub const SUBSURFACE_INDICATOR_CASES: [f64; 3] = [1.0, 2.0, 5.0];
@@ -45,9 +46,9 @@ fn paper_pairs() -> Result<Vec<(&'static str, f64, String, CoatedHalfSpace)>> {
         ("table5", 5.0, "soft coating"),
         ("table6", 6.0, "hard coating"),
     ] {
-        let t = paper
-            .table(name)
-            .ok_or_else(|| crate::Error::invalid("table", name, "a table of reference/paper.json"))?;
+        let t = paper.table(name).ok_or_else(|| {
+            crate::Error::invalid("table", name, "a table of reference/paper.json")
+        })?;
         let m = table_materials(t)?;
         out.push((
             name,
@@ -137,7 +138,12 @@ pub fn subsurface_figures(out: &Path) -> Result<Vec<String>> {
                 push(4.0, st.value, r(&st), st.depth);
                 line.push_str(&format!(
                     "; substrate vM {:.5} at ({:.4}, {:.4}), tension {:.5} at ({:.4}, {:.4})",
-                    sv.value, r(&sv), sv.depth, st.value, r(&st), st.depth
+                    sv.value,
+                    r(&sv),
+                    sv.depth,
+                    st.value,
+                    r(&st),
+                    st.depth
                 ));
             }
             if let (Some(s), Some((n, _))) = (ind.interface_shear, ind.interface_normal_at_centre) {
@@ -155,7 +161,14 @@ pub fn subsurface_figures(out: &Path) -> Result<Vec<String>> {
     }
     write_csv(
         &out.join("subsurface_indicators.csv"),
-        &["pair", "a_over_h", "quantity", "value_over_pm", "r_over_a", "z_over_a"],
+        &[
+            "pair",
+            "a_over_h",
+            "quantity",
+            "value_over_pm",
+            "r_over_a",
+            "z_over_a",
+        ],
         &rows,
     )?;
     // the maps
@@ -165,8 +178,19 @@ pub fn subsurface_figures(out: &Path) -> Result<Vec<String>> {
         let t = solver.normal(*m, lam, Method::Nystrom)?.traction();
         let field = StressField::new(m, lam, &t, 2.0, Default::default())?;
         // a rigid base has no field: the coating only
-        let depth = if m.is_rigid_substrate() { 1.0 / lam } else { 2.0 };
-        let found = maps(&field, &quantities, (0.0, 2.0), (0.0, depth), MAP_POINTS, MAP_POINTS)?;
+        let depth = if m.is_rigid_substrate() {
+            1.0 / lam
+        } else {
+            2.0
+        };
+        let found = maps(
+            &field,
+            &quantities,
+            (0.0, 2.0),
+            (0.0, depth),
+            MAP_POINTS,
+            MAP_POINTS,
+        )?;
         for map in found {
             let q = map.quantity.name();
             let name = format!("subsurface_map_G{}_{q}", m.mu_ratio);
@@ -190,15 +214,16 @@ pub fn subsurface_figures(out: &Path) -> Result<Vec<String>> {
         }
         let short = if *name == "table5" { "soft" } else { "hard" };
         // where the substrate's peak passes the coating's (linear in ln a/H between samples)
-        let cross = SUBSURFACE_SWEEP.windows(2).zip(coating.windows(2).zip(substrate.windows(2))).find_map(
-            |(l, (c, s))| {
+        let cross = SUBSURFACE_SWEEP
+            .windows(2)
+            .zip(coating.windows(2).zip(substrate.windows(2)))
+            .find_map(|(l, (c, s))| {
                 let (d0, d1) = (s[0] - c[0], s[1] - c[1]);
                 (d0 * d1 <= 0.0 && d0 != d1).then(|| {
                     let t = d0 / (d0 - d1);
                     (l[0].ln() + t * (l[1].ln() - l[0].ln())).exp()
                 })
-            },
-        );
+            });
         let (k0, _) = huber_axis_maximum(m.nu0);
         let hom = 1.5 * k0;
         let below = SUBSURFACE_SWEEP
@@ -218,7 +243,12 @@ pub fn subsurface_figures(out: &Path) -> Result<Vec<String>> {
             below,
             cross.map_or("none in the sweep".to_string(), |c| format!("{c:.3}")),
         ));
-        series.add(format!("{short} coating: coating"), format!("coating_{short}"), coating, false);
+        series.add(
+            format!("{short} coating: coating"),
+            format!("coating_{short}"),
+            coating,
+            false,
+        );
         series.add(
             format!("{short} coating: substrate"),
             format!("substrate_{short}"),
@@ -233,7 +263,9 @@ pub fn subsurface_figures(out: &Path) -> Result<Vec<String>> {
         vec![1.5 * k0; SUBSURFACE_SWEEP.len()],
         true,
     );
-    findings.push(format!("largest error estimate of the indicators {worst:.1e} (over p_m)"));
+    findings.push(format!(
+        "largest error estimate of the indicators {worst:.1e} (over p_m)"
+    ));
     Chart {
         title: "peak von Mises / p_m against a/H: coating (solid), substrate (dashed)",
         x_label: "a/H",

@@ -1,7 +1,7 @@
 //! the tables: compute every printed entry and judge it against the reference data.
 
-use crate::Accuracy;
 use super::*;
+use crate::Accuracy;
 
 /// the materials of a one-pair table of the reference file.
 pub fn table_materials(table: &Table) -> Result<CoatedHalfSpace> {

@@ -160,7 +160,10 @@ impl<'a> Controlled<'a> {
             Target::Load(_) => 3.0 * x - s.c[1].ln() - rhs,
             Target::Depth(_) => 2.0 * x + s.c[0].ln() - rhs,
         };
-        let mut x0 = guess.filter(|a| a.is_finite() && *a > 0.0).unwrap_or(hertz).ln();
+        let mut x0 = guess
+            .filter(|a| a.is_finite() && *a > 0.0)
+            .unwrap_or(hertz)
+            .ln();
         let s0 = solve(x0.exp())?;
         let mut g0 = g(&s0, x0);
         let mut best = (g0.abs(), x0, s0);

@@ -166,4 +166,3 @@ pub(super) fn write_stress_figure(
     write_csv(&csv, header, rows)?;
     Ok([svg.display().to_string(), csv.display().to_string()])
 }
-

@@ -104,7 +104,11 @@ impl Loop {
     /// $fP_z$), the reloading being $s_r(q) = -s_u(-q)$; `force`, `length` the units.
     fn from_unloading(loads: &[f64], down: &[f64], force: f64, length: f64) -> Self {
         Loop {
-            load: loads.iter().chain(loads.iter().rev()).map(|p| p * force).collect(),
+            load: loads
+                .iter()
+                .chain(loads.iter().rev())
+                .map(|p| p * force)
+                .collect(),
             displacement: down
                 .iter()
                 .map(|s| s * length)
@@ -183,13 +187,17 @@ pub(super) fn run(
     }
     let finite = [energy, s_star, stiffness].iter().all(|v| v.is_finite());
     if !finite {
-        return Err(Error::not_converged("fretting cycle", "a non-finite result"));
+        return Err(Error::not_converged(
+            "fretting cycle",
+            "a non-finite result",
+        ));
     }
     if scene.fretting_loop {
         // the loop: unloading (q* .. -q*), then reloading s_r(p) = -s_u(-p)
         let coated = Loop::from_unloading(&loads, &shape, force, length);
         let baseline = uncoated_loop(scene, amplitude, f, &loads)?;
-        r.files.extend(write_loop(out_dir, stem, &coated, baseline.as_ref())?);
+        r.files
+            .extend(write_loop(out_dir, stem, &coated, baseline.as_ref())?);
         if baseline.is_none() {
             r.warnings.push(
                 "the fretting loop has no uncoated comparison: without its coatings the pair \
@@ -220,13 +228,23 @@ fn uncoated_loop(scene: &Scene, amplitude: f64, f: f64, loads: &[f64]) -> Result
 }
 
 /// writes `<stem>_fretting_loop.svg` ($P_x$ in N against $2\Delta$ in m) and `.csv`.
-fn write_loop(out_dir: &Path, stem: &str, coated: &Loop, baseline: Option<&Loop>) -> Result<[String; 2]> {
+fn write_loop(
+    out_dir: &Path,
+    stem: &str,
+    coated: &Loop,
+    baseline: Option<&Loop>,
+) -> Result<[String; 2]> {
     let name = format!("{stem}_fretting_loop");
     let svg = out_dir.join(format!("{name}.svg"));
     let csv = out_dir.join(format!("{name}.csv"));
     let curve = |l: &Loop, label: &str, dashed: bool| Curve {
         label: label.to_string(),
-        points: l.displacement.iter().copied().zip(l.load.iter().copied()).collect(),
+        points: l
+            .displacement
+            .iter()
+            .copied()
+            .zip(l.load.iter().copied())
+            .collect(),
         dashed,
     };
     let mut curves = vec![curve(coated, "this pair", false)];

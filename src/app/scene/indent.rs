@@ -115,7 +115,11 @@ pub fn indentation_curve(
     let mut previous: Vec<(f64, f64)> = Vec::new();
     let progress = crate::app::progress::Progress::start("indentation curve");
     for (k, i) in order.into_iter().enumerate() {
-        progress.stage(&format!("indentation curve: load {} of {}", k + 1, loads.len()));
+        progress.stage(&format!(
+            "indentation curve: load {} of {}",
+            k + 1,
+            loads.len()
+        ));
         let guess = extrapolate(&previous, loads[i], 1.0 / 3.0);
         let c = control.at_load(loads[i], guess)?;
         previous.push((loads[i], c.contact_radius));
@@ -141,7 +145,10 @@ pub fn indentation_curve(
     };
     let mut plan = scene.plan()?;
     plan.truncate(1);
-    plan[0].effect = format!("normal contact at {} loads (indentation curve)", loads.len());
+    plan[0].effect = format!(
+        "normal contact at {} loads (indentation curve)",
+        loads.len()
+    );
     plan.push(Step {
         effect: "hertz bounds (all substrate, all coating)".into(),
         method: "closed form".into(),
@@ -169,7 +176,12 @@ fn write_indentation(r: &Indentation, dir: &Path, stem: &str) -> Result<Vec<Stri
         dashed,
     };
     let mut curves = vec![line("computed", &|i| r.curve[i].approach, false)];
-    let mut header = vec!["load_n", "approach_m", "contact_radius_m", "peak_pressure_pa"];
+    let mut header = vec![
+        "load_n",
+        "approach_m",
+        "contact_radius_m",
+        "peak_pressure_pa",
+    ];
     if let Some(b) = &r.hertz_substrate {
         curves.push(line("Hertz, all substrate", &|i| b[i], true));
         header.push("hertz_substrate_approach_m");

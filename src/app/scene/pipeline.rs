@@ -13,12 +13,12 @@ use crate::accuracy::Accuracy;
 use crate::error::{Error, Result};
 use crate::kernels::{ContactScales, Coupling, PairCompliance};
 use crate::limits::cattaneo_mindlin;
-use crate::thin::route::A_OVER_H_MAX;
 use crate::materials::CoatedHalfSpace;
 use crate::normal::Method;
 use crate::slip::{LoadState, SlipProblem, STICK_RANGE};
 use crate::solver::Solver;
 use crate::tangential::TangentialSolution;
+use crate::thin::route::A_OVER_H_MAX;
 
 /// one effect a scene simulates and how.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
@@ -48,7 +48,11 @@ impl Scene {
         let closed = compliance.is_homogeneous();
         let kernel = if closed {
             "closed form"
-        } else if compliance.terms().iter().all(|t| t.layer.materials().is_rigid_substrate()) {
+        } else if compliance
+            .terms()
+            .iter()
+            .all(|t| t.layer.materials().is_rigid_substrate())
+        {
             "nystrom, rigid-substrate kernel"
         } else {
             "nystrom, layered kernel"
@@ -91,7 +95,10 @@ impl Scene {
                 } else if closed {
                     format!("cattaneo-mindlin (closed form){uncoupled}")
                 } else {
-                    format!("{} approximation, {kernel}{uncoupled}", self.approximation.name())
+                    format!(
+                        "{} approximation, {kernel}{uncoupled}",
+                        self.approximation.name()
+                    )
                 };
                 plan.push(step("micro-slip (stick radius from the load)", &m));
             }
@@ -325,7 +332,9 @@ fn check_thin_enough(scene: &Scene, scales: &ContactScales) -> Result<()> {
 /// contact would also be too large for the theory) or the coating thickness.
 fn beyond_reach(e: Error, scene: &Scene, scales: &ContactScales) -> Error {
     let lam = match &e {
-        Error::InvalidInput { field, value, .. } if field == "a_over_h" => value.parse::<f64>().ok(),
+        Error::InvalidInput { field, value, .. } if field == "a_over_h" => {
+            value.parse::<f64>().ok()
+        }
         _ => None,
     };
     match (lam, scales.thickness) {
@@ -359,7 +368,11 @@ fn beyond_reach(e: Error, scene: &Scene, scales: &ContactScales) -> Error {
 
 /// "rigid-substrate kernel" or "layered kernel", for the plan.
 fn kernel_name(pair: &PairCompliance) -> &'static str {
-    if pair.terms().iter().all(|t| t.layer.materials().is_rigid_substrate()) {
+    if pair
+        .terms()
+        .iter()
+        .all(|t| t.layer.materials().is_rigid_substrate())
+    {
         "rigid-substrate kernel"
     } else {
         "layered kernel"
@@ -382,7 +395,8 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
     let solver = Solver::new(Accuracy::with_tolerance(scene.tolerance));
     let pz = scene.normal_load;
     check_thin_enough(scene, &scales)?;
-    let progress = crate::app::progress::Progress::start("normal contact: the contact radius from the load");
+    let progress =
+        crate::app::progress::Progress::start("normal contact: the contact radius from the load");
     let control = Controlled::new(&solver, scene.method, &pair, &scales);
     let normal = control
         .at_load(pz, None)
@@ -494,8 +508,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                     r.gross_sliding = Some(false);
                     r.stick_radius = Some(e.stick_ratio * a);
                     r.stick_aspect = Some(e.stick_aspect);
-                    r.tangential_displacement =
-                        Some(2.0 * e.delta_mu1_a_over_px * px / (mu * a));
+                    r.tangential_displacement = Some(2.0 * e.delta_mu1_a_over_px * px / (mu * a));
                 } else {
                     let g = cattaneo_mindlin::stick_ratio(ratio);
                     r.stick_aspect = Some(1.0);
@@ -504,9 +517,10 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                     r.tangential_displacement =
                         Some(2.0 * cattaneo_mindlin::displacement(nu, g) * px / (mu * a));
                     // a stick circle within 1e-3 of the edge is drawn as full stick
-                    if let Some(fig) = figure_normal.as_ref().filter(|_| {
-                        g > STICK_RANGE.0 && g < STICK_RANGE.1
-                    }) {
+                    if let Some(fig) = figure_normal
+                        .as_ref()
+                        .filter(|_| g > STICK_RANGE.0 && g < STICK_RANGE.1)
+                    {
                         slip = Some((solver.slip(&fig.pair, fig.a_over_h)?, g, f));
                     }
                 }
@@ -531,8 +545,7 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                     r.gross_sliding = Some(false);
                     r.stick_radius = Some(e.stick_ratio * a);
                     r.stick_aspect = Some(e.stick_aspect);
-                    r.tangential_displacement =
-                        Some(2.0 * e.delta_mu1_a_over_px * px / (mu * a));
+                    r.tangential_displacement = Some(2.0 * e.delta_mu1_a_over_px * px / (mu * a));
                 }
             } else if let Some(f) = scene.friction {
                 let ratio = px / (f * pz);
@@ -542,7 +555,11 @@ pub fn solve_scene(scene: &Scene, out_dir: &Path, stem: &str) -> Result<SceneRes
                     lam,
                     &Accuracy::with_tolerance(scene.tolerance.max(1e-12)),
                 )?;
-                if let Some(step) = r.plan.iter_mut().find(|s| s.effect.starts_with("micro-slip")) {
+                if let Some(step) = r
+                    .plan
+                    .iter_mut()
+                    .find(|s| s.effect.starts_with("micro-slip"))
+                {
                     step.method = format!(
                         "{}, {} approximation, {}{}",
                         problem.plan().name,

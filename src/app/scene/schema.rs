@@ -177,7 +177,12 @@ fn elastic(section: &str, e: Option<f64>, g: Option<f64>, nu: f64) -> Result<Ela
 
 /// a coating may be at most [`crate::materials::MU_RATIO_MAX`] times stiffer than its
 /// substrate; the refusal names the coating's modulus key as the scene spells it.
-fn check_ratio(section: &str, c: &FileCoating, coating: &Elastic, sub: Option<&Elastic>) -> Result<()> {
+fn check_ratio(
+    section: &str,
+    c: &FileCoating,
+    coating: &Elastic,
+    sub: Option<&Elastic>,
+) -> Result<()> {
     let Some(s) = sub else { return Ok(()) };
     let ratio = coating.shear_modulus / s.shear_modulus;
     let max = crate::materials::MU_RATIO_MAX;
@@ -289,7 +294,13 @@ fn check_coating_against_radius(name: &str, m: &BodyMaterial, radius: Option<f64
 }
 
 fn pair_body(name: &str, b: &FileBody) -> Result<Body> {
-    let sub = material(name, b.rigid, b.youngs_modulus, b.shear_modulus, b.poisson_ratio)?;
+    let sub = material(
+        name,
+        b.rigid,
+        b.youngs_modulus,
+        b.shear_modulus,
+        b.poisson_ratio,
+    )?;
     let m = coated(name, sub, b.coating.as_ref())?;
     check_coating_against_radius(name, &m, b.radius)?;
     match (b.radius, b.flat.unwrap_or(false)) {
@@ -344,13 +355,19 @@ fn file_error(text: &str, e: toml::de::Error) -> Error {
                 coated spheres) or [body1], [body2] (any pair), then [load] normal, optional \
                 tangential, friction, approximation, tangential_amplitude, and optional [output], [solver]";
     match field {
-        Some(f) if msg.contains("duplicate key") => {
-            Error::invalid(&f, format!("given twice{place}"), "each key once in its table")
-        }
+        Some(f) if msg.contains("duplicate key") => Error::invalid(
+            &f,
+            format!("given twice{place}"),
+            "each key once in its table",
+        ),
         Some(f) if !msg.contains("missing field") && !msg.contains("unknown field") => {
             Error::invalid(&f, value, &format!("{msg}{place}"))
         }
-        _ => Error::invalid("scene", format!("{msg}{place}"), &format!("expected {hint}")),
+        _ => Error::invalid(
+            "scene",
+            format!("{msg}{place}"),
+            &format!("expected {hint}"),
+        ),
     }
 }
 
@@ -382,7 +399,13 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
             let s = f.substrate.ok_or_else(|| missing("substrate"))?;
             let radius = check_positive("bodies.sphere_radius", bodies.sphere_radius, "m")?;
             let (coating, thickness) = coating("coating", &c)?;
-            let sub = material("substrate", s.rigid, s.youngs_modulus, s.shear_modulus, s.poisson_ratio)?;
+            let sub = material(
+                "substrate",
+                s.rigid,
+                s.youngs_modulus,
+                s.shear_modulus,
+                s.poisson_ratio,
+            )?;
             check_ratio("coating", &c, &coating, sub.as_ref())?;
             if sub.is_none() && thickness == 0.0 {
                 return Err(Error::invalid(
@@ -442,8 +465,12 @@ pub fn parse_scene(text: &str) -> Result<Scene> {
     }
     let out = f.output.unwrap_or_default();
     let fretting_loop = out.fretting_loop.unwrap_or(false);
-    let tangential_amplitude =
-        super::fretting::check(f.load.tangential_amplitude, friction, normal_load, fretting_loop)?;
+    let tangential_amplitude = super::fretting::check(
+        f.load.tangential_amplitude,
+        friction,
+        normal_load,
+        fretting_loop,
+    )?;
     if f.load.approximation == Some(LoadApproximation::Exact) {
         if tangential_amplitude.is_some() {
             return Err(Error::invalid(
@@ -513,7 +540,8 @@ fn yields(f: &FileScene) -> Result<[super::subsurface::BodyYield; 2]> {
             _ => y(field, c.and_then(|c| c.yield_strength), false),
         }
     };
-    let coating = |section: &str, c: &Option<FileCoating>| layer(&format!("{section}.coating"), c.as_ref());
+    let coating =
+        |section: &str, c: &Option<FileCoating>| layer(&format!("{section}.coating"), c.as_ref());
     if f.body1.is_none() && f.body2.is_none() {
         let s = f.substrate.as_ref();
         let body = BodyYield {
@@ -546,8 +574,14 @@ mod tests {
     #[test]
     fn key_paths_name_the_table_and_the_key() {
         let t = "[load]\nnormal = 1\napproximation = \"x\"\n[body2.coating]\nthickness = 2\n";
-        assert_eq!(key_path_at(t, t.find("\"x\"").unwrap()).as_deref(), Some("load.approximation"));
-        assert_eq!(key_path_at(t, t.find("2\n").unwrap()).as_deref(), Some("body2.coating.thickness"));
+        assert_eq!(
+            key_path_at(t, t.find("\"x\"").unwrap()).as_deref(),
+            Some("load.approximation")
+        );
+        assert_eq!(
+            key_path_at(t, t.find("2\n").unwrap()).as_deref(),
+            Some("body2.coating.thickness")
+        );
         assert_eq!(key_path_at("a = 1", 4).as_deref(), Some("a"));
     }
 }

@@ -377,13 +377,21 @@ fn load_case(
     };
     let ratio = px / scene.normal_load;
     if r.gross_sliding == Some(true) {
-        return Ok((normal.with_sliding(f)?, "normal + sliding (f p)".into(), None));
+        return Ok((
+            normal.with_sliding(f)?,
+            "normal + sliding (f p)".into(),
+            None,
+        ));
     }
     let gamma = r.stick_radius.map_or(1.0, |c| c / a);
     let approx = scene.approximation;
     if ctx.pair.is_homogeneous() {
         let t = SurfaceTraction::cattaneo_mindlin(f, gamma)?;
-        return Ok((t, format!("normal + partial slip (Cattaneo-Mindlin, c/a = {gamma:.6})"), None));
+        return Ok((
+            t,
+            format!("normal + partial slip (Cattaneo-Mindlin, c/a = {gamma:.6})"),
+            None,
+        ));
     }
     let lam = r.a_over_h.unwrap_or(0.0);
     let problem = ctx.solver.slip(ctx.pair, lam)?;
@@ -395,7 +403,11 @@ fn load_case(
     // below the load that opens an annulus of 1e-3 a: the bounded shear of c/a = 0.999 at the
     // scene's P_x
     let shear = problem.traction(STICK_RANGE.1, approx)?;
-    let name = format!("normal + micro-slip ({}, c/a = {})", approx.name(), STICK_RANGE.1);
+    let name = format!(
+        "normal + micro-slip ({}, c/a = {})",
+        approx.name(),
+        STICK_RANGE.1
+    );
     Ok((normal.plus(&shear.scaled(ratio)), name, None))
 }
 
@@ -501,10 +513,18 @@ fn first_yield(
         .iter()
         .filter_map(|b| b.thickness)
         .fold(0.0f64, f64::max);
-    let large = if ctx.scene.allow_large_contact { 0.999 } else { LARGE_CONTACT };
+    let large = if ctx.scene.allow_large_contact {
+        0.999
+    } else {
+        LARGE_CONTACT
+    };
     let a_max = (INDICATORS_UP_TO * h_min).min(large * r);
     // every coating at a/H >= INDICATORS_FROM (homogeneous bodies only: 1e-3 of the radius)
-    let a_min = if h_max > 0.0 { INDICATORS_FROM * h_max } else { 1e-3 * a0 };
+    let a_min = if h_max > 0.0 {
+        INDICATORS_FROM * h_max
+    } else {
+        1e-3 * a0
+    };
     let (x_lo, x_hi) = (a_min.ln(), a_max.ln());
     let g = |x: f64| -> Result<f64> {
         let (lu, ..) = utilisation(ctx, x.exp())?;
@@ -734,10 +754,17 @@ pub(super) fn solve(
         values.extend(b.stresses.values());
         values.extend(b.yield_margin);
     }
-    values.extend([result.yield_margin, result.first_yield_load].into_iter().flatten());
+    values.extend(
+        [result.yield_margin, result.first_yield_load]
+            .into_iter()
+            .flatten(),
+    );
     values.push(result.subsurface_error_estimate);
     if values.iter().any(|v| !v.is_finite()) {
-        return Err(Error::not_converged("stresses inside", "a non-finite result"));
+        return Err(Error::not_converged(
+            "stresses inside",
+            "a non-finite result",
+        ));
     }
     r.subsurface = Some(result);
     Ok(())
@@ -768,7 +795,11 @@ fn write_maps(
     } else {
         format!("{stem}_subsurface_{}", b.name)
     };
-    let plane = if shear { "x-z plane, y = 0" } else { "r-z plane" };
+    let plane = if shear {
+        "x-z plane, y = 0"
+    } else {
+        "r-z plane"
+    };
     let mut files = Vec::new();
     for mut m in found {
         for x in m.xs.iter_mut() {
@@ -863,7 +894,10 @@ pub(super) fn report(scene: &Scene, r: &SceneResult) -> String {
         );
         line("interface sigma_zz centre", t.interface_center_normal, None);
         if let Some(m) = b.yield_margin {
-            out.push_str(&format!("  {:<6} yield margin               {m:.4}\n", b.body));
+            out.push_str(&format!(
+                "  {:<6} yield margin               {m:.4}\n",
+                b.body
+            ));
         }
     }
     if let (Some(m), Some(layer), Some(body)) =

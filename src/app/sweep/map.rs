@@ -60,7 +60,11 @@ pub fn write_design_map(sweep: &Sweep, table: &Table, spec: &MapSpec, svg: &Path
     };
     let (ix, iy) = (axis(&spec.x)?, axis(&spec.y)?);
     if ix == iy {
-        return Err(Error::invalid("--plot", &spec.x, "two different swept inputs"));
+        return Err(Error::invalid(
+            "--plot",
+            &spec.x,
+            "two different swept inputs",
+        ));
     }
     if let Some(a) = axes
         .iter()
@@ -99,7 +103,10 @@ pub fn write_design_map(sweep: &Sweep, table: &Table, spec: &MapSpec, svg: &Path
         values[idx[iy]][idx[ix]] = row[zc].number();
     }
     if values.iter().flatten().all(Option::is_none)
-        && table.rows.iter().any(|r| !matches!(r[zc], super::Cell::Empty))
+        && table
+            .rows
+            .iter()
+            .any(|r| !matches!(r[zc], super::Cell::Empty))
     {
         return Err(Error::invalid("--plot", &spec.z, "a column of numbers"));
     }

@@ -37,7 +37,13 @@ pub fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Sen
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
                 .build()
-                .map_err(|e| Error::invalid("threads", n, &format!("a pool this machine can start ({e})")))?;
+                .map_err(|e| {
+                    Error::invalid(
+                        "threads",
+                        n,
+                        &format!("a pool this machine can start ({e})"),
+                    )
+                })?;
             Ok(pool.install(f))
         }
         Some(n) => Err(Error::invalid(

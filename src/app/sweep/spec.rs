@@ -89,9 +89,7 @@ fn scalar(path: &str, v: &Value) -> Result<Value> {
             f,
             "finite numbers (or strings, booleans)",
         )),
-        Value::Float(_) | Value::Integer(_) | Value::String(_) | Value::Boolean(_) => {
-            Ok(v.clone())
-        }
+        Value::Float(_) | Value::Integer(_) | Value::String(_) | Value::Boolean(_) => Ok(v.clone()),
         other => Err(Error::invalid(
             path,
             other,
@@ -130,7 +128,11 @@ fn range(path: &str, t: &Table) -> Result<Axis> {
                 path: path.to_string(),
                 ..a
             }),
-            other => Err(Error::invalid(&format!("{path}.values"), other, "a list of values")),
+            other => Err(Error::invalid(
+                &format!("{path}.values"),
+                other,
+                "a list of values",
+            )),
         };
     }
     for key in t.keys() {
@@ -194,7 +196,11 @@ fn range(path: &str, t: &Table) -> Result<Axis> {
     let values: Vec<f64> = match spacing {
         Spacing::Log => {
             if !(from > 0.0 && to > 0.0) {
-                let (field, v) = if from > 0.0 { ("to", to) } else { ("from", from) };
+                let (field, v) = if from > 0.0 {
+                    ("to", to)
+                } else {
+                    ("from", from)
+                };
                 return Err(Error::invalid(
                     &format!("{path}.{field}"),
                     v,
