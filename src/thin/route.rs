@@ -158,6 +158,20 @@ pub struct NormalCoefficients {
     pub nodes: usize,
 }
 
+impl From<&crate::normal::NormalSolution> for NormalCoefficients {
+    /// the coefficients of a dense (Nystrom or Galerkin) solution.
+    fn from(s: &crate::normal::NormalSolution) -> Self {
+        NormalCoefficients {
+            c1: s.c1,
+            c2: s.c2,
+            c3: s.c3,
+            peak_location: s.peak_location,
+            error_estimate: s.error_estimate,
+            nodes: s.nodes,
+        }
+    }
+}
+
 /// the fast solvers' controls at `accuracy`'s target.
 pub fn fast_options(accuracy: &Accuracy) -> FastOptions {
     FastOptions {
@@ -193,15 +207,7 @@ pub fn normal_coefficients(
     let p = plan(Problem::Normal, a_over_h, &options)?;
     if p.route == Route::Dense || pair.is_homogeneous() || a_over_h == 0.0 {
         let s = crate::normal::solve_normal_with(cache, pair, a_over_h, accuracy)?;
-        let c = NormalCoefficients {
-            c1: s.c1,
-            c2: s.c2,
-            c3: s.c3,
-            peak_location: s.peak_location,
-            error_estimate: s.error_estimate,
-            nodes: s.nodes,
-        };
-        return Ok((c, dense_plan(p)));
+        return Ok((NormalCoefficients::from(&s), dense_plan(p)));
     }
     let t = match cache.wide(pair, Response::Normal, accuracy.beta_rule, 2.0 * a_over_h) {
         Ok(t) => t,
@@ -209,21 +215,7 @@ pub fn normal_coefficients(
         // table covers the whole range, when it fits
         Err(e) if p.dense_bytes <= accuracy.memory_budget => {
             let s = crate::normal::solve_normal_with(cache, pair, a_over_h, accuracy)?;
-            let c = NormalCoefficients {
-                c1: s.c1,
-                c2: s.c2,
-                c3: s.c3,
-                peak_location: s.peak_location,
-                error_estimate: s.error_estimate,
-                nodes: s.nodes,
-            };
-            let mut plan = dense_plan(p);
-            plan.name = format!(
-                "{} (the fast route's wide transform failed: {})",
-                plan.name,
-                short(&e)
-            );
-            return Ok((c, plan));
+            return Ok((NormalCoefficients::from(&s), fallback_plan(p, &e)));
         }
         Err(e) => return Err(e),
     };
@@ -253,6 +245,28 @@ pub struct TangentialCompliance {
     pub nodes: usize,
 }
 
+impl From<&crate::tangential::TangentialSolution> for TangentialCompliance {
+    /// the compliance of a dense (Nystrom or Galerkin) solution.
+    fn from(s: &crate::tangential::TangentialSolution) -> Self {
+        TangentialCompliance {
+            compliance: s.compliance,
+            error_estimate: s.error_estimate,
+            nodes: s.nodes,
+        }
+    }
+}
+
+/// the dense plan taken because the fast route's wide transform failed with `e`.
+fn fallback_plan(p: Plan, e: &Error) -> Plan {
+    let mut plan = dense_plan(p);
+    plan.name = format!(
+        "{} (the fast route's wide transform failed: {})",
+        plan.name,
+        short(e)
+    );
+    plan
+}
+
 /// the no-slip tangential compliance $C_x\mu^*a$ and its error estimate by the route
 /// [`plan`] chooses, with the plan.
 pub fn tangential_compliance(
@@ -265,12 +279,7 @@ pub fn tangential_compliance(
     let p = plan(Problem::Tangential, a_over_h, &options)?;
     if p.route == Route::Dense || pair.is_homogeneous() || a_over_h == 0.0 {
         let s = crate::tangential::solve_tangential_with(cache, pair, a_over_h, accuracy)?;
-        let t = TangentialCompliance {
-            compliance: s.compliance,
-            error_estimate: s.error_estimate,
-            nodes: s.nodes,
-        };
-        return Ok((t, dense_plan(p)));
+        return Ok((TangentialCompliance::from(&s), dense_plan(p)));
     }
     let x_max = 2.0 * a_over_h;
     let wide = cache
@@ -285,18 +294,7 @@ pub fn tangential_compliance(
         Ok(w) => w,
         Err(e) if p.dense_bytes <= accuracy.memory_budget => {
             let s = crate::tangential::solve_tangential_with(cache, pair, a_over_h, accuracy)?;
-            let t = TangentialCompliance {
-                compliance: s.compliance,
-                error_estimate: s.error_estimate,
-                nodes: s.nodes,
-            };
-            let mut plan = dense_plan(p);
-            plan.name = format!(
-                "{} (the fast route's wide transform failed: {})",
-                plan.name,
-                short(&e)
-            );
-            return Ok((t, plan));
+            return Ok((TangentialCompliance::from(&s), fallback_plan(p, &e)));
         }
         Err(e) => return Err(e),
     };

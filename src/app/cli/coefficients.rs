@@ -338,15 +338,11 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
         }
         MethodArg::Galerkin => {
             let g = solver.normal(materials, a_over_h, Method::Galerkin)?;
-            let c = NormalCoefficients {
-                c1: g.c1,
-                c2: g.c2,
-                c3: g.c3,
-                peak_location: g.peak_location,
-                error_estimate: g.error_estimate,
-                nodes: g.nodes,
-            };
-            (c, "chebyshev-galerkin".to_string(), None)
+            (
+                NormalCoefficients::from(&g),
+                "chebyshev-galerkin".to_string(),
+                None,
+            )
         }
         MethodArg::Surface => {
             let g = surface_coefficients(&materials, a_over_h, want_tangential)?;
@@ -389,12 +385,10 @@ pub fn coefficients(args: &CoefficientsArgs) -> Result<String> {
         let (t, route) = match args.method {
             MethodArg::Galerkin => {
                 let g = solver.tangential(materials, a_over_h, Method::Galerkin)?;
-                let t = TangentialCompliance {
-                    compliance: g.compliance,
-                    error_estimate: g.error_estimate,
-                    nodes: g.nodes,
-                };
-                (t, "chebyshev-galerkin".to_string())
+                (
+                    TangentialCompliance::from(&g),
+                    "chebyshev-galerkin".to_string(),
+                )
             }
             _ => {
                 let (t, plan) = solver.tangential_compliance(materials, a_over_h)?;

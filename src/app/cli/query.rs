@@ -12,6 +12,7 @@ use crate::error::{Error, Result};
 use crate::materials::CoatedHalfSpace;
 use crate::normal::Method;
 use crate::slip::{Approximation, SlipProblem};
+use crate::thin::route::{NormalCoefficients, TangentialCompliance};
 use crate::{Accuracy, Solver};
 
 fn finite_check(name: &str, v: f64) -> Result<f64> {
@@ -70,33 +71,25 @@ pub fn normal(
     method: Method,
 ) -> Result<NormalJson> {
     check_a_over_h(a_over_h)?;
-    let j = match method {
+    let (c, route) = match method {
         Method::Nystrom => {
             let (c, plan) = solver.coefficients(*m, a_over_h)?;
-            NormalJson {
-                c1: c.c1,
-                c2: c.c2,
-                c3: c.c3,
-                error_estimate: c.error_estimate,
-                peak_location: c.peak_location,
-                nodes: c.nodes,
-                method: method.name().to_string(),
-                route: plan.name,
-            }
+            (c, plan.name)
         }
-        Method::Galerkin => {
-            let g = solver.normal(*m, a_over_h, method)?;
-            NormalJson {
-                c1: g.c1,
-                c2: g.c2,
-                c3: g.c3,
-                error_estimate: g.error_estimate,
-                peak_location: g.peak_location,
-                nodes: g.nodes,
-                method: method.name().to_string(),
-                route: "chebyshev-galerkin".to_string(),
-            }
-        }
+        Method::Galerkin => (
+            NormalCoefficients::from(&solver.normal(*m, a_over_h, method)?),
+            "chebyshev-galerkin".to_string(),
+        ),
+    };
+    let j = NormalJson {
+        c1: c.c1,
+        c2: c.c2,
+        c3: c.c3,
+        error_estimate: c.error_estimate,
+        peak_location: c.peak_location,
+        nodes: c.nodes,
+        method: method.name().to_string(),
+        route,
     };
     for (n, v) in [("C1", j.c1), ("C2", j.c2), ("C3", j.c3)] {
         finite_check(n, v)?;
@@ -112,25 +105,21 @@ pub fn tangential(
     method: Method,
 ) -> Result<TangentialJson> {
     check_a_over_h(a_over_h)?;
-    let j = match method {
+    let (t, route) = match method {
         Method::Nystrom => {
             let (t, plan) = solver.tangential_compliance(*m, a_over_h)?;
-            TangentialJson {
-                compliance: t.compliance,
-                error_estimate: t.error_estimate,
-                nodes: t.nodes,
-                route: plan.name,
-            }
+            (t, plan.name)
         }
-        Method::Galerkin => {
-            let g = solver.tangential(*m, a_over_h, method)?;
-            TangentialJson {
-                compliance: g.compliance,
-                error_estimate: g.error_estimate,
-                nodes: g.nodes,
-                route: "chebyshev-galerkin".to_string(),
-            }
-        }
+        Method::Galerkin => (
+            TangentialCompliance::from(&solver.tangential(*m, a_over_h, method)?),
+            "chebyshev-galerkin".to_string(),
+        ),
+    };
+    let j = TangentialJson {
+        compliance: t.compliance,
+        error_estimate: t.error_estimate,
+        nodes: t.nodes,
+        route,
     };
     finite_check("tangential compliance", j.compliance)?;
     Ok(j)
