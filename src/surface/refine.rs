@@ -29,15 +29,16 @@ fn richardson(h0: f64, v0: f64, h1: f64, v1: f64, order: f64) -> f64 {
     v1 + (v1 - v0) / ((h0 / h1).powf(order) - 1.0)
 }
 
-/// extrapolates `values` on cell sizes `h` (decreasing, at least three) at nominal order
-/// `order`; `floor` is the smallest estimate (absolute).
-pub fn extrapolate(h: &[f64], values: &[f64], order: f64, floor: f64) -> Result<Extrapolated> {
+/// the number of grids, once `h` is strictly decreasing with at least `fewest` entries and
+/// `values` holds one finite value per grid.
+fn check_sequence(h: &[f64], values: &[f64], fewest: usize) -> Result<usize> {
     let m = h.len();
-    if m < 3 || values.len() != m {
+    if m < fewest || values.len() != m {
+        let words = if fewest == 2 { "two" } else { "three" };
         return Err(Error::invalid(
             "grids",
             m,
-            "at least three grids, one value each",
+            &format!("at least {words} grids, one value each"),
         ));
     }
     if h.windows(2)
@@ -50,6 +51,13 @@ pub fn extrapolate(h: &[f64], values: &[f64], order: f64, floor: f64) -> Result<
             "strictly decreasing cell sizes with finite values",
         ));
     }
+    Ok(m)
+}
+
+/// extrapolates `values` on cell sizes `h` (decreasing, at least three) at nominal order
+/// `order`; `floor` is the smallest estimate (absolute).
+pub fn extrapolate(h: &[f64], values: &[f64], order: f64, floor: f64) -> Result<Extrapolated> {
+    let m = check_sequence(h, values, 3)?;
     let r = |k: usize, p: f64| richardson(h[k - 1], values[k - 1], h[k], values[k], p);
     let value = r(m - 1, order);
     let moving = (value - r(m - 2, order)).abs();
@@ -114,24 +122,7 @@ pub fn fit_extrapolate(
     window: usize,
     floor: f64,
 ) -> Result<Extrapolated> {
-    let m = h.len();
-    if m < 2 || values.len() != m {
-        return Err(Error::invalid(
-            "grids",
-            m,
-            "at least two grids, one value each",
-        ));
-    }
-    if h.windows(2)
-        .any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Less))
-        || values.iter().any(|v| !v.is_finite())
-    {
-        return Err(Error::invalid(
-            "grids",
-            format!("{h:?}"),
-            "strictly decreasing cell sizes with finite values",
-        ));
-    }
+    let m = check_sequence(h, values, 2)?;
     let w = window.clamp(2, m);
     let last = |k: usize| (&h[k - w..k], &values[k - w..k]);
     let (hl, vl) = last(m);
